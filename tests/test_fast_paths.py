@@ -14,8 +14,8 @@ import itertools
 import numpy as np
 import pytest
 
-from geomech import SE2, KinematicSnake
-from geomech.se2 import _BLOCK, _half_cot_half, _sinc_and_cosc
+from geomech import SE2, KinematicSnake, get_num_threads, set_num_threads
+from geomech.se2 import _BLOCK, _PARALLEL_BLOCK, _PARALLEL_MIN, _half_cot_half, _sinc_and_cosc
 from geomech.snake import _adj3, _det3
 
 TOL = dict(rtol=1e-13, atol=1e-14)
@@ -166,3 +166,80 @@ def test_crossing_through_an_exact_zero_of_D_is_found():
     tr = KinematicSnake.paper().simulate(gait, steps_per_period=144)
     expected = np.sort(np.mod(np.array([0.0, np.pi]) - gait.phase / 2, 2 * np.pi))
     np.testing.assert_allclose(np.sort(tr.singular_crossings), expected, atol=1e-12)
+
+
+# ---------------------------------------------------------------------- threads
+@pytest.fixture
+def restore_threads():
+    from geomech import se2
+
+    old = se2._threads["n"]
+    yield
+    se2._threads["n"] = old
+
+
+@pytest.mark.parametrize("n", [_PARALLEL_MIN, _PARALLEL_MIN + 12_345, 3 * _PARALLEL_BLOCK * 4 + 1])
+def test_threaded_batches_equal_single_threaded_bitwise(n, restore_threads):
+    """Large batches split over threads give exactly the single-threaded result, whatever the count."""
+    rng = np.random.default_rng(n)
+    xi = _twists(rng, n)
+    g, h = SE2.exp(xi), SE2.exp(rng.normal(size=(n, 3)))
+    results = {}
+    for threads in (1, 2, 3, 5):
+        set_num_threads(threads)
+        assert get_num_threads() == threads
+        results[threads] = (SE2.exp(xi).parameters, g.log(), (g @ h).parameters, np.asarray(g.adjoint()))
+    for threads in (2, 3, 5):
+        for a, b in zip(results[1], results[threads]):
+            np.testing.assert_array_equal(a, b)
+    # and the single-threaded kernels agree with the reference formulas
+    np.testing.assert_allclose(results[1][0], _exp_reference(xi), **TOL)
+
+
+def test_threaded_batch_keeps_its_shape(restore_threads):
+    set_num_threads(2)
+    rng = np.random.default_rng(7)
+    xi = rng.normal(size=(3, _PARALLEL_MIN // 2, 3))
+    g = SE2.exp(xi)
+    assert g.batch_shape == xi.shape[:-1]
+    assert g.log().shape == xi.shape
+    assert SE2.exp(g.log()).allclose(g)
+    assert (g @ g.inverse()).allclose(SE2.identity(batch_shape=g.batch_shape))
+    assert g.adjoint().shape == xi.shape[:-1] + (3, 3)
+
+
+@pytest.mark.parametrize("bad", [0, -1, 1.5, "2", True])
+def test_set_num_threads_rejects_bad_values(bad, restore_threads):
+    with pytest.raises(ValueError, match="set_num_threads: argument 'n' must be a positive integer"):
+        set_num_threads(bad)
+
+
+@pytest.mark.parametrize("env", ["0", "two", "-3"])
+def test_bad_thread_environment_variable_is_named(env, monkeypatch, restore_threads):
+    set_num_threads(None)
+    monkeypatch.setenv("GEOMECH_NUM_THREADS", env)
+    with pytest.raises(ValueError, match="GEOMECH_NUM_THREADS must be a positive integer"):
+        SE2.exp(np.zeros((_PARALLEL_MIN, 3)))
+
+
+def test_thread_environment_variable_sets_the_default(monkeypatch, restore_threads):
+    set_num_threads(None)
+    monkeypatch.setenv("GEOMECH_NUM_THREADS", "3")
+    assert get_num_threads() == 3
+
+
+def test_threads_work_in_a_forked_child(restore_threads):
+    """A forked child has no copy of the pool's threads: it must make its own (not hang)."""
+    import multiprocessing as mp
+
+    set_num_threads(2)
+    xi = np.random.default_rng(3).normal(size=(_PARALLEL_MIN, 3))
+    expected = SE2.exp(xi).parameters  # creates the pool in this process
+    ctx = mp.get_context("fork")
+    with ctx.Pool(1) as pool:
+        got = pool.apply_async(_exp_params, (xi,)).get(timeout=120)
+    np.testing.assert_array_equal(got, expected)
+
+
+def _exp_params(xi):
+    return SE2.exp(xi).parameters

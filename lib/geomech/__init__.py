@@ -24,7 +24,7 @@ from .lifted import (
     g_dot_from_spatial,
     spatial_velocity,
 )
-from .se2 import SE2, ad, bracket, hat, vee
+from .se2 import SE2, ad, bracket, get_num_threads, hat, set_num_threads, vee
 from .gaits import EllipseGait, FourierGait, FunctionGait, Gait, paper_gait
 from .snake import KinematicSnake, Trajectory
 from . import gaits, lie_integrators, snake
@@ -38,6 +38,8 @@ __all__ = [
     "vee",
     "bracket",
     "ad",
+    "set_num_threads",
+    "get_num_threads",
     "TgLh",
     "TgRh",
     "TeLg",

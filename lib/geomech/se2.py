@@ -21,13 +21,15 @@ dimensions broadcast like numpy arrays.
 
 from __future__ import annotations
 
+import contextlib
 import math
+import os
 
 import numpy as np
 
 from ._validate import as_array, broadcast_batch
 
-__all__ = ["SE2", "hat", "vee", "bracket", "ad"]
+__all__ = ["SE2", "hat", "vee", "bracket", "ad", "set_num_threads", "get_num_threads"]
 
 #: Tolerance used by :meth:`SE2.from_matrix` and the constructor to decide whether a matrix
 #: (or a ``(cos, sin)`` pair) is a rigid motion.
@@ -80,8 +82,95 @@ def _half_cot_half(theta: np.ndarray, c: np.ndarray, s: np.ndarray) -> np.ndarra
 _BLOCK = 8192
 
 
-def _blocks(n: int):
-    return (slice(i, min(i + _BLOCK, n)) for i in range(0, n, _BLOCK))
+def _blocks(n: int, start: int = 0, size: int | None = None):
+    size = size or _BLOCK
+    return (slice(i, min(i + size, n)) for i in range(start, n, size))
+
+
+# Batches of at least _PARALLEL_MIN elements are split into contiguous runs of blocks, one a
+# thread: numpy releases the GIL inside each ufunc, so the runs compute at the same time.
+# Every element is computed by the same expressions whichever thread computes it, so the
+# results do not depend on the number of threads (tests/test_fast_paths.py).
+_PARALLEL_MIN = 1 << 17
+# Larger blocks on threads: fewer ufunc calls, so fewer hand-overs of the GIL between them
+# (measured on the benchmark machine: 16384 beats 8192 and 32768 with two threads).
+_PARALLEL_BLOCK = 16384
+_threads = {"n": None, "pool": None, "pid": None}
+
+
+def _default_threads() -> int:
+    env = os.environ.get("GEOMECH_NUM_THREADS")
+    if env is not None:
+        try:
+            n = int(env)
+        except ValueError:
+            raise ValueError(f"GEOMECH_NUM_THREADS must be a positive integer, got {env!r}") from None
+        if n < 1:
+            raise ValueError(f"GEOMECH_NUM_THREADS must be a positive integer, got {env!r}")
+        return n
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # not on Linux
+        return max(1, os.cpu_count() or 1)
+
+
+def set_num_threads(n: int | None) -> int:
+    """Set how many threads the batched operations of large batches use; returns the old value.
+
+    Batches of at least 131072 elements (``exp``, ``log``, ``@``, ``adjoint``) are split over
+    this many threads. The default is the environment variable ``GEOMECH_NUM_THREADS`` or,
+    without it, the number of CPUs this process may run on; ``None`` restores the default.
+    Results are identical for every value.
+
+    Args:
+        n: a positive integer, or ``None``.
+
+    Example:
+        >>> old = set_num_threads(1)
+        >>> set_num_threads(old) == 1
+        True
+    """
+    if n is not None and (isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1):
+        raise ValueError(f"set_num_threads: argument 'n' must be a positive integer or None, got {n!r}")
+    old = get_num_threads()
+    _threads["n"] = None if n is None else int(n)
+    return old
+
+
+def get_num_threads() -> int:
+    """How many threads the batched operations of large batches use (see :func:`set_num_threads`)."""
+    return _threads["n"] if _threads["n"] is not None else _default_threads()
+
+
+def _for_blocks(n: int, body, quiet: bool = False) -> None:
+    """Call ``body(sl)`` for the block slices covering ``range(n)``, on several threads for large ``n``.
+
+    ``quiet`` silences numpy's divide/invalid warnings (``np.errstate`` is per thread).
+    """
+
+    def run(lo: int, hi: int, size: int = _PARALLEL_BLOCK) -> None:
+        with np.errstate(divide="ignore", invalid="ignore") if quiet else contextlib.nullcontext():
+            for sl in _blocks(hi, lo, size):
+                body(sl)
+
+    if n < _PARALLEL_MIN or (threads := get_num_threads()) == 1:
+        run(0, n, _BLOCK)
+        return
+    pool = _threads["pool"]
+    # A new pool when there is none yet, when it is too small, or in a forked child (whose
+    # copy of the pool has no threads).
+    if pool is None or pool._max_workers < threads - 1 or _threads["pid"] != os.getpid():
+        from concurrent.futures import ThreadPoolExecutor
+
+        if pool is not None and _threads["pid"] == os.getpid():
+            pool.shutdown(wait=False)
+        pool = ThreadPoolExecutor(threads - 1, thread_name_prefix="geomech")
+        _threads.update(pool=pool, pid=os.getpid())
+    per = -(-n // (threads * _PARALLEL_BLOCK)) * _PARALLEL_BLOCK  # whole blocks per thread
+    futures = [pool.submit(run, lo, min(lo + per, n)) for lo in range(per, n, per)]
+    run(0, min(per, n))
+    for f in futures:
+        f.result()
 
 
 def _exp_block(xi: np.ndarray, out: np.ndarray) -> None:
@@ -367,9 +456,7 @@ class SE2:
             return cls._wrap(_exp_single(*xi.tolist()))
         flat = _contiguous_rows(xi, 3)
         p = np.empty((flat.shape[0], 4))
-        with np.errstate(divide="ignore", invalid="ignore"):
-            for sl in _blocks(flat.shape[0]):
-                _exp_block(flat[sl], p[sl])
+        _for_blocks(flat.shape[0], lambda sl: _exp_block(flat[sl], p[sl]), quiet=True)
         return cls._wrap(p.reshape(xi.shape[:-1] + (4,)))
 
     @classmethod
@@ -466,8 +553,7 @@ class SE2:
             if p1.shape == p2.shape:
                 f1, f2 = _contiguous_rows(p1, 4), _contiguous_rows(p2, 4)
                 out = np.empty(f1.shape)
-                for sl in _blocks(f1.shape[0]):
-                    _compose_kernel(f1[sl], f2[sl], out[sl])
+                _for_blocks(f1.shape[0], lambda sl: _compose_kernel(f1[sl], f2[sl], out[sl]))
                 return SE2._wrap(out.reshape(p1.shape))
             batch = broadcast_batch({"g": self.batch_shape, "h": other.batch_shape}, where="SE2 @ SE2")
             out = np.empty(batch + (4,))
@@ -515,9 +601,7 @@ class SE2:
         """
         flat = _contiguous_rows(self._p, 4)
         out = np.empty((flat.shape[0], 3))
-        with np.errstate(divide="ignore", invalid="ignore"):
-            for sl in _blocks(flat.shape[0]):
-                _log_block(flat[sl], out[sl])
+        _for_blocks(flat.shape[0], lambda sl: _log_block(flat[sl], out[sl]), quiet=True)
         return out.reshape(self.batch_shape + (3,))
 
     def adjoint(self) -> np.ndarray:
@@ -540,8 +624,7 @@ class SE2:
         """
         flat = _contiguous_rows(self._p, 4)
         m = np.empty((3, 3, flat.shape[0]))
-        for sl in _blocks(flat.shape[0]):
-            _adjoint_block(flat[sl], m[:, :, sl])
+        _for_blocks(flat.shape[0], lambda sl: _adjoint_block(flat[sl], m[:, :, sl]))
         m[2, :2] = 0.0
         m[2, 2] = 1.0
         m = m.reshape((3, 3) + self.batch_shape)

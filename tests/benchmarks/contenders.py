@@ -5,6 +5,9 @@ returns ``name -> Contender``: a zero-argument callable doing the whole batch, t
 of elements it handles, and a function returning its result as homogeneous matrices or
 twists so that ``run.py`` can check that every contender computes the same thing.
 
+geomech runs twice: as it comes (batches of at least 131072 elements split over the CPUs,
+``geomech.set_num_threads``) and on one thread.
+
 Peers (each imported only if installed; a missing one is reported, not fatal):
 
 * **jaxlie** 1.5 on jax's CPU backend, float64 (``jax_enable_x64``), every operation
@@ -90,6 +93,19 @@ def _sm_list(sm, mats):
 
 
 # --------------------------------------------------------------------------- batched
+def _one_thread(fn):
+    from geomech import set_num_threads
+
+    def call():
+        old = set_num_threads(1)
+        try:
+            return fn()
+        finally:
+            set_num_threads(old)
+
+    return call
+
+
 def batched_contenders(op: str, xi: np.ndarray, g: SE2, h: SE2, peers: dict, small: dict) -> dict:
     """Contenders of one batched operation ``op`` in {"exp", "log", "compose", "adjoint"}.
 
@@ -108,6 +124,8 @@ def batched_contenders(op: str, xi: np.ndarray, g: SE2, h: SE2, peers: dict, sma
         out["geomech"] = Contender(lambda: g @ h, N, lambda: (g @ h).as_matrix())
     elif op == "adjoint":
         out["geomech"] = Contender(lambda: g.adjoint(), N, lambda: g.adjoint())
+    # the same call on one thread (geomech splits batches of >= 131072 elements over threads)
+    out["geomech (1 thread)"] = Contender(_one_thread(out["geomech"].fn), N, out["geomech"].result)
 
     # ---- jaxlie, jit, float64
     jl = peers.get("jaxlie")

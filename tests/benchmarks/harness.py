@@ -6,15 +6,13 @@ Method (also written into the report):
   in an order rotated from repeat to repeat, so a burst of load from other jobs on the
   shared machine hits all of them alike.
 * Each figure is the **median** over the repeats.
-* Every repeat records the wall-clock time (``time.perf_counter``) and the CPU time. The
-  verdicts use the CPU time: on an idle machine it equals the wall time, and unlike the wall
-  time it does not grow when other engineers' builds compete for the two cores. Wall times
-  are listed beside it, with the load average during the run.
-* The CPU time is that of the calling thread (``time.thread_time``) for the single-threaded
-  contenders (geomech, spatialmath, geomstats: numpy), and that of the whole process
-  (``time.process_time``) for the contenders named in ``threaded`` (jax, whose XLA runtime
-  computes on its own threads). The process figure would be wrong for numpy work once jax is
-  loaded: jax's idle runtime threads use CPU time too (about 20 % of a core here).
+* Every repeat records the wall-clock time (``time.perf_counter``) and the CPU time: that of
+  the calling thread (``time.thread_time``) for single-threaded contenders, that of the whole
+  process (``time.process_time``) for the contenders named in ``threaded`` (jax, whose XLA
+  runtime computes on its own threads, and geomech as it comes, which splits large batches
+  over threads). The process figure overstates numpy work once jax is loaded (jax's idle
+  runtime threads use CPU time too, about 20 % of a core here), so the report judges
+  absolute figures by one-thread CPU time and speed-ups by wall time (see ``run.METHOD``).
 """
 
 from __future__ import annotations

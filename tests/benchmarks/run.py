@@ -46,7 +46,10 @@ import geomech  # noqa: E402
 from geomech import SE2, KinematicSnake, paper_gait  # noqa: E402
 
 SECTIONS = ("se2", "single", "snake", "widgets", "import", "notebooks")
-THREADED = ("jaxlie (jit)",)  # timed with the process's CPU clock (XLA computes on its own threads)
+# Timed with the process's CPU clock: XLA computes on its own threads, and geomech splits large
+# batches over threads ("geomech (1 thread)" is the same call on the calling thread only).
+THREADED = ("jaxlie (jit)", "geomech")
+ONE = "geomech (1 thread)"
 
 
 # --------------------------------------------------------------------------- helpers
@@ -151,29 +154,38 @@ def bench_se2(rep: Report, quick: bool):
             print(f"    {name:22s} {row['cpu']:>12.4g} ns/element (wall {row['wall']:.4g}), n = {row['n']}, "
                   f"agrees: {row['agrees']}", flush=True)
     # The memory-traffic floor of compose: one ufunc pass reading 64 and writing 32 bytes per
-    # element, as g @ h must (two (N, 4) inputs, one (N, 4) output), into fresh memory.
+    # element, as g @ h must (two (N, 4) inputs, one (N, 4) output), into fresh memory; on one
+    # thread, and split over the threads geomech uses.
     a4, b4 = np.random.default_rng(1).normal(size=(2, 4 * N))
     floor = interleaved({"add": lambda: np.add(a4, b4)}, repeats=repeats)["add"].cpu / N * 1e9
-    rep.results["batched"] = {"N": N, "ops": batched, "memory_floor_compose_ns": r4(floor)}
+    floor_threads = interleaved({"add": lambda: _threaded_add(a4, b4)}, repeats=repeats)["add"].wall / N * 1e9
+    rep.results["batched"] = {"N": N, "ops": batched, "memory_floor_compose_ns": r4(floor),
+                              "memory_floor_compose_threads_wall_ns": r4(floor_threads),
+                              "threads": geomech.get_num_threads()}
 
     for op, rows in batched.items():
-        ours = rows["geomech"]["cpu"]
-        peer_rows = {k: v for k, v in rows.items() if k != "geomech"}
+        ours, ours_wall = rows[ONE]["cpu"], rows["geomech"]["wall"]
+        peer_rows = {k: v for k, v in rows.items() if not k.startswith("geomech")}
         peers_fig = {k: {"value": v["cpu"], "unit": "ns/element", "wall": v["wall"], "n": v["n"],
-                         "agrees": v["agrees"], "speedup_of_geomech": r4(v["cpu"] / ours)} for k, v in peer_rows.items()}
-        prof = profile_text(batched_contenders(op, xi, g, h, {}, small)["geomech"].fn)
+                         "agrees": v["agrees"], "speedup_of_geomech_wall": r4(v["wall"] / ours_wall)}
+                     for k, v in peer_rows.items()}
+        prof = profile_text(batched_contenders(op, xi, g, h, {}, small)[ONE].fn)
         if op == "compose":
-            prof = compose_floor_note(floor, ours, rows.get("spatialmath (loop)", {}).get("cpu")) + "\n" + prof
-        rep.target(f"se2_{op}_batched", f"batched SE(2) {op}, N = {N:,}", ours, "ns/element", 40, "<=",
-                   peers=peers_fig, wall=rows["geomech"]["wall"], group="se2", profile=prof)
-        # jax may compute on both cores: compare wall-clock times, measured interleaved (its
-        # best case); spatialmath, single-threaded like geomech: CPU times.
-        for peer, need, metric in (("jaxlie (jit)", 2, "wall"), ("spatialmath (loop)", 1000, "cpu")):
+            prof = compose_floor_note(floor, floor_threads, ours, ours_wall,
+                                      rows.get("spatialmath (loop)", {}).get("wall")) + "\n" + prof
+        rep.target(f"se2_{op}_batched", f"batched SE(2) {op}, N = {N:,} (one thread, CPU time)", ours, "ns/element",
+                   40, "<=", peers=peers_fig, wall=rows[ONE]["wall"], group="se2", profile=prof,
+                   details={"threads": geomech.get_num_threads(), "wall_ns_with_threads": ours_wall})
+        # Speed-ups as a user sees them: wall-clock times, geomech as it comes (large batches on
+        # every CPU), jax as it comes (XLA threads), spatialmath's loop on one thread.
+        for peer, need in (("jaxlie (jit)", 2), ("spatialmath (loop)", 1000)):
             if peer in rows:
-                rep.target(f"se2_{op}_vs_{peer.split()[0]}", f"batched {op}: speed-up over {peer} ({metric} time)",
-                           rows[peer][metric] / rows["geomech"][metric], "x", need, ">=", peers={peer: peers_fig[peer]},
-                           details={"metric": metric, "geomech_ns": rows["geomech"][metric], "peer_ns": rows[peer][metric],
-                                    "cpu_ratio": r4(rows[peer]["cpu"] / ours)}, group="se2", profile=prof)
+                rep.target(f"se2_{op}_vs_{peer.split()[0]}", f"batched {op}: speed-up over {peer} (wall time)",
+                           rows[peer]["wall"] / ours_wall, "x", need, ">=", peers={peer: peers_fig[peer]},
+                           details={"metric": "wall", "geomech_ns": ours_wall, "peer_ns": rows[peer]["wall"],
+                                    "threads": geomech.get_num_threads(),
+                                    "one_thread_cpu_ratio": r4(rows[peer]["cpu"] / ours) if peer not in THREADED else None},
+                           group="se2", profile=prof)
         ratio = rows["geomech"]["peak_alloc_bytes"] / rows["geomech"]["in_out_bytes"]
         mem_prof = None
         if ratio > 3:
@@ -181,18 +193,35 @@ def bench_se2(rep: Report, quick: bool):
         rep.target(f"se2_{op}_memory", f"batched {op}: peak allocation / (inputs + outputs)", ratio, "x", 3, "<=",
                    details={"peak_alloc_MB": r4(rows["geomech"]["peak_alloc_bytes"] / 1e6),
                             "in_out_MB": r4(rows["geomech"]["in_out_bytes"] / 1e6)}, group="memory", profile=mem_prof)
-    exp_ns, adj_ns = batched["exp"]["geomech"]["cpu"], batched["adjoint"]["geomech"]["cpu"]
+    exp_ns, adj_ns = batched["exp"][ONE]["cpu"], batched["adjoint"][ONE]["cpu"]
     rep.target("se2_adjoint_vs_exp", "batched adjoint at least as fast as exp (exp time / adjoint time)",
                exp_ns / adj_ns, "x", 1.0, ">=", details={"exp_ns": exp_ns, "adjoint_ns": adj_ns}, group="se2")
 
 
-def compose_floor_note(floor: float, ours: float, spatialmath_ns) -> str:
+def _threaded_add(a, b):
+    """``a + b`` into fresh memory, the halves (or parts) on geomech's threads."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    out = np.empty_like(a)
+    k = geomech.get_num_threads()
+    edges = np.linspace(0, a.size, k + 1).astype(int)
+    with ThreadPoolExecutor(k) as pool:
+        list(pool.map(lambda i: np.add(a[edges[i]:edges[i + 1]], b[edges[i]:edges[i + 1]], out=out[edges[i]:edges[i + 1]]),
+                      range(k)))
+    return out
+
+
+def compose_floor_note(floor: float, floor_threads: float, ours: float, ours_wall: float, spatialmath_ns) -> str:
     note = (f"g @ h moves 96 bytes per element (reads two poses, writes one). A single numpy pass with the same "
-            f"memory traffic (np.add of two 4N arrays into a new one) takes {floor:.3g} ns per element here, "
-            f"compose {ours:.3g} ns (three complex ufunc passes over each cache-resident block).")
+            f"memory traffic (np.add of two 4N arrays into a new one) takes {floor:.3g} ns per element here on one "
+            f"thread, {floor_threads:.3g} ns (wall) split over {geomech.get_num_threads()} threads; compose takes {ours:.3g} ns "
+            f"on one thread and {ours_wall:.3g} ns (wall) on {geomech.get_num_threads()} (three complex ufunc passes over "
+            f"each cache-resident block).")
     if spatialmath_ns:
-        note += (f" Even at that floor the speed-up over spatialmath's {spatialmath_ns / 1e3:.3g} us per element "
-                 f"would be {spatialmath_ns / floor:.0f}x: at N = 10^6 the target is bounded by the memory bandwidth.")
+        note += (f" Even at the threaded floor the speed-up over spatialmath's {spatialmath_ns / 1e3:.3g} us per element "
+                 f"would be {spatialmath_ns / floor_threads:.0f}x; compose's own is {spatialmath_ns / ours_wall:.0f}x: "
+                 f"at N = 10^6 the target is bounded by the memory bandwidth of the machine, a cheaper peer "
+                 f"operation making it harder to meet.")
     return note
 
 
@@ -209,7 +238,7 @@ def bench_single(rep: Report, quick: bool):
         print(f"SE(2) single {op}", flush=True)
         cont = single_contenders(op, x1, g1, h1, peers)
         loops = {k: per_call(f, 0.02 if quick else 0.05) for k, f in cont.items()}
-        samples = interleaved(cont, repeats=3 if quick else 9, loops=loops, threaded=THREADED)
+        samples = interleaved(cont, repeats=3 if quick else 9, loops=loops, threaded=("jaxlie (jit)",))
         rows = {k: s.as_dict(scale=1e6) for k, s in samples.items()}  # us per call
         rep.results["single"][op] = rows
         for k, v in rows.items():
@@ -526,23 +555,23 @@ def render_markdown(data: dict) -> str:
             for k in rows:
                 if k not in names:
                     names.append(k)
-        L += [f"## Batched SE(2), ns per element (CPU time; geomech and jaxlie at N = {b['N']:,})", "",
-              "jaxlie's CPU time is its whole process's (XLA computes on its own threads); its wall time is beside "
-              "it, and the comparison with it uses wall times.", "",
+        L += [f"## Batched SE(2), ns per element (wall time; geomech and jaxlie at N = {b['N']:,})", "",
+              f"geomech as it comes splits batches this large over {b.get('threads', '?')} threads and jax computes on "
+              "its own threads; \"geomech (1 thread)\" is the same call on the calling thread, with its CPU time in "
+              "brackets (the figure of the ns-per-element targets). Speed-ups compare wall times.", "",
               "| operation | " + " | ".join(names) + " | geomech vs best peer |",
               "| --- |" + " --- |" * (len(names) + 1)]
         for op, rows in b["ops"].items():
-            ours = rows["geomech"]["cpu"]
-            # the fastest peer that computes the same thing (CPU time; wall time for jax)
-            peers = {k: v["wall"] / rows["geomech"]["wall"] * ours if k in THREADED else v["cpu"]
-                     for k, v in rows.items() if k != "geomech" and v.get("agrees", True)}
+            ours = rows["geomech"]["wall"]
+            # the fastest peer that computes the same thing
+            peers = {k: v["wall"] for k, v in rows.items() if not k.startswith("geomech") and v.get("agrees", True)}
             best = min(peers, key=peers.get) if peers else None
             cells = []
             for k in names:
                 if k not in rows:
                     cells.append("–")
                     continue
-                c = fmt(rows[k]["cpu"]) + (f" (wall {fmt(rows[k]['wall'])})" if k in THREADED else "")
+                c = fmt(rows[k]["wall"]) + (f" (CPU {fmt(rows[k]['cpu'])})" if k == ONE else "")
                 cells.append(c + ("" if rows[k].get("agrees", True) else " (differs)"))
             versus = f"{fmt(peers[best] / ours)}x faster than {best}" if best else "no peer measured"
             L.append(f"| {op} | " + " | ".join(cells) + f" | {versus} |")
@@ -589,18 +618,20 @@ def render_markdown(data: dict) -> str:
 
 
 METHOD = (
-    "Contenders of a comparison are interleaved (every repeat runs each once, in a rotated order), each figure "
-    "is the median over the repeats, and the verdicts use CPU time, which does not grow when other jobs compete "
-    "for the two cores: the calling thread's (time.thread_time) for numpy-based contenders, the whole process's "
-    "(time.process_time) for jax, whose XLA runtime computes on its own threads; wall-clock medians are listed "
-    "beside. The speed-ups over jaxlie compare wall-clock times (jax may use both cores), the others CPU times. "
+    "Contenders of a comparison are interleaved (every repeat runs each once, in a rotated order) and each figure "
+    "is the median over the repeats. geomech runs as it comes (batches of at least 131072 elements are split over "
+    "the CPUs, geomech.set_num_threads) and on one thread. The ns-per-element targets use the one-thread CPU time "
+    "(time.thread_time), which does not grow when other jobs compete for the cores; the speed-ups over the peers "
+    "compare wall-clock times, as a user sees them: geomech and jax as they come (both may use every core), "
+    "spatialmath and geomstats on one thread, as they run. The CPU figures of threaded contenders are the whole "
+    "process's (time.process_time), listed for reference only. "
     "geomech and jaxlie run at N = 10^6; spatialmath (one element at a "
     "time in a Python loop) and geomstats (matrix form: generic expm/logm) on smaller batches, reported per "
     "element. jaxlie: jax CPU backend, float64, jit-compiled, inputs on the device, timed to "
     "block_until_ready(). Every peer's result is checked against geomech's on the first 1000 elements. Memory: "
     "tracemalloc's peak during the call (numpy reports its allocations), i.e. outputs plus temporaries. "
     "Widgets: matplotlib Agg; each control is set to 5 values across its range through Explorer.set(), which "
-    "recomputes the model, redraws and renders the PNG the Output widget shows (format_display_data). Import: "
+    "recomputes the model, redraws and renders the PNG the Output widget shows (Explorer.render_png). Import: "
     "median of fresh interpreters. Chapters: each notebook executed with nbclient (wall time)."
 )
 

@@ -111,11 +111,30 @@ class Explorer:
     PNG_DPI = 80
 
     def render_png(self) -> bytes:
-        """The figure as PNG bytes, drawn once (no tight bounding box, which draws twice)."""
+        """The figure as PNG bytes at ``PNG_DPI``, drawn once on the figure's own Agg canvas.
+
+        ``savefig`` would be about twice as slow here: it swaps in a fresh canvas (so every
+        text extent is measured again), and a figure laid out by ``tight_layout`` keeps a
+        placeholder layout engine that makes it draw the figure twice.  Drawing on the
+        figure's persistent canvas keeps matplotlib's renderer and text caches between
+        control changes; Pillow encodes the pixels with fast compression.
+        """
         import io
 
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+        from PIL import Image
+
+        fig = self.figure
+        canvas = fig.canvas if isinstance(fig.canvas, FigureCanvasAgg) else FigureCanvasAgg(fig)
+        dpi = fig.dpi
+        fig.dpi = self.PNG_DPI
+        try:
+            canvas.draw()
+            rgb = np.asarray(canvas.buffer_rgba())[..., :3]
+        finally:
+            fig.dpi = dpi
         buf = io.BytesIO()
-        self.figure.savefig(buf, format="png", dpi=self.PNG_DPI)
+        Image.fromarray(rgb).save(buf, format="png", compress_level=1)
         return buf.getvalue()
 
     def update(self):
