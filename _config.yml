@@ -47,26 +47,45 @@ parse:
 bibtex_bibfiles:
   - book/references.bib
 
+# The book's public repository. Binder, JupyterHub, Colab and the repository, issues and
+# edit buttons all need it, so while it is empty the pages show none of them (no links to
+# nowhere). Set it, e.g. url: https://github.com/ORG/REPO, and book/_ext/geomech_book.py
+# turns them on: the launch menu on every notebook page, the repository buttons on all.
+# tests/browser/test_launch_and_downloads.py builds the book with a sample repository and
+# a sample JupyterHub and checks each button's link.
+repository:
+  url: ""
+  path_to_book: ""
+  branch: main
+
 html:
+  # Off here because Jupyter Book refuses them without a repository URL; the extension
+  # turns all three on when repository.url is set.
   use_repository_button: false
   use_issues_button: false
   use_edit_page_button: false
+  use_download_button: true
   home_page_in_navbar: true
   use_multitoc_numbering: true
   comments:
     hypothesis: false
     utterances: false
 
+# Online extras: links to services outside this host, opened only when a reader clicks
+# them (nothing in the book loads from them). jupyterhub_url: the hub the book's readers
+# use, if any (the button pulls the repository there with nbgitpuller).
 launch_buttons:
-  # No Binder/JupyterHub/Colab/Thebe buttons: they link to external services.
   notebook_interface: jupyterlab
-  binderhub_url: ""
+  binderhub_url: https://mybinder.org
   jupyterhub_url: ""
-  colab_url: ""
+  colab_url: https://colab.research.google.com
   deepnote_url: ""
   thebe: false
 
 sphinx:
+  # book/_ext/geomech_book.py: the .ipynb + .md download menu of every page.
+  local_extensions:
+    geomech_book: book/_ext
   extra_extensions:
     - sphinx_proof
     - sphinx_exercise
@@ -98,6 +117,7 @@ sphinx:
       - sphinx.ext.autosummary
       - sphinx.ext.napoleon
       - sphinx.ext.viewcode
+      - geomech_book
     # API reference (book/api/*.md): Google-style docstrings through napoleon; the type
     # hints stay in the signatures as text (no cross-reference targets for numpy types).
     autodoc_member_order: bysource

@@ -218,8 +218,9 @@ def test_set_num_threads_rejects_bad_values(bad, restore_threads):
 def test_bad_thread_environment_variable_is_named(env, monkeypatch, restore_threads):
     set_num_threads(None)
     monkeypatch.setenv("GEOMECH_NUM_THREADS", env)
+    g = SE2.identity(batch_shape=(_PARALLEL_MIN,))
     with pytest.raises(ValueError, match="GEOMECH_NUM_THREADS must be a positive integer"):
-        SE2.exp(np.zeros((_PARALLEL_MIN, 3)))
+        g @ g
 
 
 def test_thread_environment_variable_sets_the_default(monkeypatch, restore_threads):
@@ -234,7 +235,7 @@ def test_threads_work_in_a_forked_child(restore_threads):
 
     set_num_threads(2)
     xi = np.random.default_rng(3).normal(size=(_PARALLEL_MIN, 3))
-    expected = SE2.exp(xi).parameters  # creates the pool in this process
+    expected = (SE2.exp(xi) @ SE2.exp(xi)).parameters  # creates the pool in this process
     ctx = mp.get_context("fork")
     with ctx.Pool(1) as pool:
         got = pool.apply_async(_exp_params, (xi,)).get(timeout=120)
@@ -242,4 +243,4 @@ def test_threads_work_in_a_forked_child(restore_threads):
 
 
 def _exp_params(xi):
-    return SE2.exp(xi).parameters
+    return (SE2.exp(xi) @ SE2.exp(xi)).parameters

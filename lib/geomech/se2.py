@@ -117,9 +117,10 @@ def _default_threads() -> int:
 def set_num_threads(n: int | None) -> int:
     """Set how many threads the batched operations of large batches use; returns the old value.
 
-    Batches of at least 131072 elements (``exp``, ``log``, ``@``, ``adjoint``) are split over
-    this many threads. The default is the environment variable ``GEOMECH_NUM_THREADS`` or,
-    without it, the number of CPUs this process may run on; ``None`` restores the default.
+    Compositions (``g @ h``) and adjoints of batches of at least 131072 elements are split
+    over this many threads (``exp`` and ``log`` gain nothing from threads and stay on one).
+    The default is the environment variable ``GEOMECH_NUM_THREADS`` or, without it, the
+    number of CPUs this process may run on; ``None`` restores the default.
     Results are identical for every value.
 
     Args:
@@ -142,10 +143,14 @@ def get_num_threads() -> int:
     return _threads["n"] if _threads["n"] is not None else _default_threads()
 
 
-def _for_blocks(n: int, body, quiet: bool = False) -> None:
+def _for_blocks(n: int, body, quiet: bool = False, threaded: bool = True) -> None:
     """Call ``body(sl)`` for the block slices covering ``range(n)``, on several threads for large ``n``.
 
     ``quiet`` silences numpy's divide/invalid warnings (``np.errstate`` is per thread).
+    ``threaded=False`` keeps the work on the calling thread: ``exp`` and ``log`` make about
+    twenty short ufunc calls per block, and the GIL hand-overs between them cost what a
+    second core saves (tests/benchmarks measure both ways); ``@`` and ``adjoint`` make
+    three to six and gain.
     """
 
     def run(lo: int, hi: int, size: int = _PARALLEL_BLOCK) -> None:
@@ -153,7 +158,7 @@ def _for_blocks(n: int, body, quiet: bool = False) -> None:
             for sl in _blocks(hi, lo, size):
                 body(sl)
 
-    if n < _PARALLEL_MIN or (threads := get_num_threads()) == 1:
+    if not threaded or n < _PARALLEL_MIN or (threads := get_num_threads()) == 1:
         run(0, n, _BLOCK)
         return
     pool = _threads["pool"]
@@ -456,7 +461,7 @@ class SE2:
             return cls._wrap(_exp_single(*xi.tolist()))
         flat = _contiguous_rows(xi, 3)
         p = np.empty((flat.shape[0], 4))
-        _for_blocks(flat.shape[0], lambda sl: _exp_block(flat[sl], p[sl]), quiet=True)
+        _for_blocks(flat.shape[0], lambda sl: _exp_block(flat[sl], p[sl]), quiet=True, threaded=False)
         return cls._wrap(p.reshape(xi.shape[:-1] + (4,)))
 
     @classmethod
@@ -601,7 +606,7 @@ class SE2:
         """
         flat = _contiguous_rows(self._p, 4)
         out = np.empty((flat.shape[0], 3))
-        _for_blocks(flat.shape[0], lambda sl: _log_block(flat[sl], out[sl]), quiet=True)
+        _for_blocks(flat.shape[0], lambda sl: _log_block(flat[sl], out[sl]), quiet=True, threaded=False)
         return out.reshape(self.batch_shape + (3,))
 
     def adjoint(self) -> np.ndarray:
