@@ -80,7 +80,10 @@ launch_buttons:
   jupyterhub_url: ""
   colab_url: https://colab.research.google.com
   deepnote_url: ""
-  thebe: false
+  # "Live Code": the page's cells run on a Binder kernel of the repository (Thebe, loaded
+  # from unpkg.com on the click; book/_ext/geomech_book.py loads sphinx_thebe only when
+  # the repository is set). Offline, `make lab` runs every chapter live instead.
+  thebe: true
 
 sphinx:
   # book/_ext/geomech_book.py: the .ipynb + .md download menu of every page.
@@ -95,10 +98,10 @@ sphinx:
     - sphinx.ext.viewcode
   config:
     # The full extension list: Jupyter Book 1.0.4's defaults + bibtex +
-    # extra_extensions above, MINUS sphinx_thebe.  sphinx_thebe puts an inline
-    # `const THEBE_JS_URL = "https://unpkg.com/..."` script into every page
-    # twice (a JavaScript SyntaxError on every page) and would load Thebe from
-    # a CDN; we do not use it (launch_buttons.thebe is false).  This value
+    # extra_extensions above, MINUS sphinx_thebe, which geomech_book loads only
+    # when repository.url is set (Thebe needs a Binder of the repository), and
+    # which puts its inline `const THEBE_JS_URL = ...` script into every page
+    # twice (a SyntaxError; geomech_book drops the repeat).  This value
     # replaces Jupyter Book's list, so keep it in sync with extra_extensions.
     extensions:
       - sphinx_togglebutton

@@ -10,6 +10,10 @@ repository, and the repository, issues and edit buttons link to it; all of them 
 repository's public URL (``repository.url`` in _config.yml). They are turned on here when
 it is set, and off while it is empty, so that no page shows a button that leads nowhere.
 
+Live Code (Thebe): with a repository, sphinx_thebe is loaded (it is left out of the
+extension list otherwise, since Thebe runs the cells on a Binder of the repository), and
+the inline script it registers twice is written once.
+
 tests/browser/test_launch_and_downloads.py checks the menu of every page, the files, and
 (building the book with a sample repository) every launch link.
 """
@@ -89,7 +93,26 @@ def repository_buttons(app, config):
         opts["launch_buttons"] = {}
 
 
+def drop_repeated_scripts(app, pagename, templatename, context, doctree):
+    """Each script once: sphinx-thebe registers its inline ``const THEBE_JS_URL = ...`` script
+    twice under Jupyter Book, and the second ``const`` is a SyntaxError on every page."""
+    seen, unique = set(), []
+    for js in context.get("script_files", []):
+        # an inline script has filename None or "" depending on who added it
+        key = (getattr(js, "filename", str(js)) or None, tuple(sorted(getattr(js, "attributes", {}).items())))
+        if key not in seen:
+            seen.add(key)
+            unique.append(js)
+    context["script_files"] = unique
+
+
 def setup(app):
+    # Jupyter Book hands its configuration to Sphinx as overrides (there is no conf.py).
+    cfg = app.config
+    opts = {**cfg._raw_config, **getattr(cfg, "overrides", getattr(cfg, "_overrides", {}))}.get("html_theme_options", {})
+    if str(opts.get("repository_url") or "").strip() and opts.get("launch_buttons", {}).get("thebe"):
+        app.setup_extension("sphinx_thebe")
     app.connect("config-inited", repository_buttons)
     app.connect("html-page-context", add_twin_download, priority=_AFTER_THEME)
+    app.connect("html-page-context", drop_repeated_scripts, priority=_AFTER_THEME)
     return {"parallel_read_safe": True, "parallel_write_safe": True, "version": "1"}

@@ -153,6 +153,76 @@ def test_sample_repository_gives_every_launch_link(sample_build):
     assert not missing, f"missing links {missing}; the page links to {sorted(set(l for l in links if 'sample' in l))}"
 
 
+def test_sample_repository_gives_live_code(sample_build):
+    """Thebe is configured for the sample repository's Binder, and its inline script appears once."""
+    page_html = (sample_build / "book/se2_actions.html").read_text()
+    assert "btn-launch-thebe" in page_html and "initThebeSBT()" in page_html
+    assert page_html.count("const THEBE_JS_URL") == 1
+    assert "sphinx-thebe.js" in page_html
+    config = page_html[page_html.index('<script type="text/x-thebe-config">'):]
+    config = config[: config.index("</script>")]
+    org_repo = SAMPLE_REPOSITORY.removeprefix("https://github.com/")
+    assert f'repo: "{org_repo}"' in config and 'ref: "main"' in config
+    assert 'path: "./book"' in config  # the kernel starts in the notebook's folder
+
+
+@needs_site
+def test_without_repository_no_thebe():
+    """The book as configured (no repository): no Thebe script on any page."""
+    if str(CONFIG.get("repository", {}).get("url") or "").strip():
+        pytest.skip("_config.yml names a repository")
+    for page in PAGES:
+        assert "THEBE_JS_URL" not in (HTML_DIR / f"{page}.html").read_text(), page
+
+
+def test_sample_repository_live_code_runs_in_chromium(sample_build):
+    """In Chromium the page has no script error, and the Live Code button asks for Thebe.
+
+    Offline the request to unpkg.com is answered here with a stub instead of Thebe itself;
+    the test asserts that the click requests the configured Thebe bundle.
+    """
+    import functools
+    import http.server
+    import threading
+
+    from playwright.sync_api import sync_playwright
+
+    handler = functools.partial(http.server.SimpleHTTPRequestHandler, directory=str(sample_build))
+    handler.log_message = lambda *a, **k: None
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    errors, asked = [], []
+    try:
+        with sync_playwright() as p:
+            browser = p.chromium.launch(executable_path="/usr/bin/chromium", args=[
+                "--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
+                "--disable-component-update", "--disable-sync", "--no-first-run"])
+            page = browser.new_page()
+            page.on("pageerror", lambda e: errors.append(str(e)))
+
+            def route(r):
+                host = urlsplit(r.request.url).hostname
+                if host in {"127.0.0.1", "localhost"}:
+                    return r.continue_()
+                asked.append(r.request.url)
+                if "thebe" in r.request.url:  # a stand-in bundle: records the bootstrap call
+                    return r.fulfill(status=200, content_type="application/javascript",
+                                     body="window.thebelab = {on() {}, bootstrap() { window.__bootstrapped = true; }};")
+                return r.abort()
+
+            page.route("**/*", route)
+            port = server.server_address[1]
+            page.goto(f"http://127.0.0.1:{port}/book/se2_actions.html", wait_until="load", timeout=120_000)
+            assert not errors, errors
+            page.evaluate("initThebeSBT()")
+            page.wait_for_function("window.__bootstrapped === true", timeout=30_000)
+            browser.close()
+    finally:
+        server.shutdown()
+    assert "https://unpkg.com/thebe@0.8.2/lib/index.js" in asked, asked
+    assert not errors, errors
+
+
 def test_sample_repository_text_pages_have_no_launch_menu(sample_build):
     """A page without code (the notation page) has nothing to launch, but links to the repository."""
     page_html = (sample_build / "book/notation.html").read_text()
