@@ -39,6 +39,7 @@ import numpy as np  # noqa: E402
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
 sys.path.insert(0, str(HERE))
+sys.path.insert(1, str(HERE.parent))  # tests/book_toc.py
 
 from harness import interleaved, load_average, machine_info, peak_allocation, per_call  # noqa: E402
 
@@ -198,30 +199,35 @@ def bench_se2(rep: Report, quick: bool):
                exp_ns / adj_ns, "x", 1.0, ">=", details={"exp_ns": exp_ns, "adjoint_ns": adj_ns}, group="se2")
 
 
+_ADD_POOL = {}
+
+
 def _threaded_add(a, b):
-    """``a + b`` into fresh memory, the halves (or parts) on geomech's threads."""
+    """``a + b`` into fresh memory, in contiguous parts on geomech's number of threads."""
     from concurrent.futures import ThreadPoolExecutor
 
-    out = np.empty_like(a)
     k = geomech.get_num_threads()
+    pool = _ADD_POOL.get(k) or _ADD_POOL.setdefault(k, ThreadPoolExecutor(k))
+    out = np.empty_like(a)
     edges = np.linspace(0, a.size, k + 1).astype(int)
-    with ThreadPoolExecutor(k) as pool:
-        list(pool.map(lambda i: np.add(a[edges[i]:edges[i + 1]], b[edges[i]:edges[i + 1]], out=out[edges[i]:edges[i + 1]]),
-                      range(k)))
+    parts = [slice(edges[i], edges[i + 1]) for i in range(k)]
+    list(pool.map(lambda sl: np.add(a[sl], b[sl], out=out[sl]), parts))
     return out
 
 
 def compose_floor_note(floor: float, floor_threads: float, ours: float, ours_wall: float, spatialmath_ns) -> str:
-    note = (f"g @ h moves 96 bytes per element (reads two poses, writes one). A single numpy pass with the same "
-            f"memory traffic (np.add of two 4N arrays into a new one) takes {floor:.3g} ns per element here on one "
-            f"thread, {floor_threads:.3g} ns (wall) split over {geomech.get_num_threads()} threads; compose takes {ours:.3g} ns "
-            f"on one thread and {ours_wall:.3g} ns (wall) on {geomech.get_num_threads()} (three complex ufunc passes over "
-            f"each cache-resident block).")
+    k = geomech.get_num_threads()
+    note = (f"g @ h moves 96 bytes per element (reads two poses, writes one). One numpy pass with the same memory "
+            f"traffic (np.add of two 4N arrays into a new one) takes {floor:.3g} ns per element here on one thread "
+            f"and {floor_threads:.3g} ns (wall) split over {k} threads; compose takes {ours:.3g} ns on one thread and "
+            f"{ours_wall:.3g} ns (wall) on {k}: three ufunc passes (two complex products and a sum) over each "
+            f"cache-resident block.")
     if spatialmath_ns:
-        note += (f" Even at the threaded floor the speed-up over spatialmath's {spatialmath_ns / 1e3:.3g} us per element "
-                 f"would be {spatialmath_ns / floor_threads:.0f}x; compose's own is {spatialmath_ns / ours_wall:.0f}x: "
-                 f"at N = 10^6 the target is bounded by the memory bandwidth of the machine, a cheaper peer "
-                 f"operation making it harder to meet.")
+        need = spatialmath_ns / 1000
+        note += (f" 1000x spatialmath's {spatialmath_ns / 1e3:.3g} us per element needs {need:.3g} ns per element, "
+                 f"{need / floor_threads:.2g} times the cost of that single pass on {k} threads (a speed-up of "
+                 f"{spatialmath_ns / floor_threads:.0f}x at most): within reach only of a fused kernel that "
+                 f"streams the data once (compiled code), not of a sequence of numpy ufuncs.")
     return note
 
 
@@ -432,22 +438,9 @@ def bench_import(rep: Report, quick: bool):
 
 # --------------------------------------------------------------------------- notebooks / book
 def toc_chapters() -> list:
-    import yaml
+    from book_toc import toc_entries
 
-    toc = yaml.safe_load((ROOT / "_toc.yml").read_text())
-    files = []
-
-    def walk(node):
-        if isinstance(node, dict):
-            if "file" in node:
-                files.append(node["file"])
-            for v in node.values():
-                walk(v)
-        elif isinstance(node, list):
-            for v in node:
-                walk(v)
-
-    walk(toc)
+    files = toc_entries()
     nbs = [ROOT / (f + ".ipynb") for f in files if (ROOT / (f + ".ipynb")).exists()]
     # chapters not (yet) in the table of contents are executed by `make test` too
     extra = sorted(p for p in (ROOT / "book").glob("*.ipynb") if p not in nbs)

@@ -28,7 +28,9 @@ import urllib.request
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
-TOC = ROOT / "_toc.yml"
+if str(ROOT / "tests") not in sys.path:  # tests/book_toc.py (pytest puts tests/ there already)
+    sys.path.insert(0, str(ROOT / "tests"))
+from book_toc import TOC, toc_entries  # noqa: E402
 
 # Settings of JupyterLab's own plugins for the test session (user settings in a temporary
 # JUPYTERLAB_SETTINGS_DIR).  No news, no update check, no toasts over the notebook, no
@@ -55,24 +57,7 @@ def toc_notebooks(toc: Path = TOC) -> list[str]:
     (or it is written with ``.ipynb``).  An entry with neither a notebook nor another source
     file next to it is returned as ``<entry>.ipynb`` so that the test fails loudly for it.
     """
-    import yaml
-
-    data = yaml.safe_load(toc.read_text(encoding="utf-8"))
-    entries: list[str] = []
-
-    def walk(node) -> None:
-        if isinstance(node, dict):
-            for key in ("root", "file"):
-                if isinstance(node.get(key), str):
-                    entries.append(node[key])
-            for value in node.values():
-                if isinstance(value, (dict, list)):
-                    walk(value)
-        elif isinstance(node, list):
-            for item in node:
-                walk(item)
-
-    walk(data)
+    entries = toc_entries(toc)
     notebooks: list[str] = []
     for entry in entries:
         path = ROOT / entry
