@@ -24,9 +24,10 @@ class SpatialVelocityExplorer(Explorer):
     none when ``omega = 0``). ``model()`` returns the data drawn.
 
     Example:
-        >>> ex = SpatialVelocityExplorer()                  # doctest: +SKIP
-        >>> ex.set(omega=0.0)                              # doctest: +SKIP
-        >>> ex.model()["centre"] is None                   # doctest: +SKIP
+        >>> ex = SpatialVelocityExplorer()
+        >>> ex.set(omega=0.0)
+        {'omega': 0.0}
+        >>> ex.model()["centre"] is None                   # a translation has no centre
         True
     """
 

@@ -77,9 +77,11 @@ class ExpSeriesExplorer(_IntegerSliders, Explorer):
     ``errors`` for every ``N``, the current ``error`` and the drawn outlines.
 
     Example:
-        >>> ex = ExpSeriesExplorer()                       # doctest: +SKIP
-        >>> ex.set(n_terms=10)                             # doctest: +SKIP
-        >>> ex.model()["error"] < 1e-3                     # doctest: +SKIP
+        >>> ex = ExpSeriesExplorer()
+        >>> ex.set(n_terms=10)
+        {'n_terms': 10.0}
+        >>> bool(ex.model()["error"] < 1e-4)              # ten terms: within 1e-4 of exp
+        True
     """
 
     PARAMETERS = {

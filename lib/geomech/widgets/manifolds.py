@@ -67,9 +67,11 @@ class ArmTorusExplorer(Explorer):
     ``model()`` returns what is drawn.
 
     Example:
-        >>> ex = ArmTorusExplorer()                 # doctest: +SKIP
-        >>> ex.set(theta1=np.pi / 2)                # doctest: +SKIP
-        >>> ex.model()["torus_point"]               # doctest: +SKIP
+        >>> ex = ArmTorusExplorer()
+        >>> ex.set(theta1=np.pi / 2)
+        {'theta1': 1.5707963267948966}
+        >>> np.round(ex.model()["torus_point"], 6) + 0.0   # (R + r cos t2)(cos t1, sin t1), r sin t2
+        array([0.      , 2.289886, 0.745631])
     """
 
     PARAMETERS = {

@@ -23,9 +23,11 @@ class SnakeFramesExplorer(Explorer):
     :meth:`~geomech.snake.KinematicSnake.frames`. ``model()`` returns the frames and the axle lines.
 
     Example:
-        >>> ex = SnakeFramesExplorer()                     # doctest: +SKIP
-        >>> ex.set(alpha1=0.5)                             # doctest: +SKIP
-        >>> ex.model()["frames"]["h1"].xy_theta()          # doctest: +SKIP
+        >>> ex = SnakeFramesExplorer()
+        >>> ex.set(alpha1=0.5, x=0.0, y=0.0, theta=0.0)["alpha1"]
+        0.5
+        >>> np.round(ex.model()["frames"]["h1"].xy_theta(), 6)   # (L/2 + L cos a1, L sin a1, a1), L = 1
+        array([1.377583, 0.479426, 0.5     ])
     """
 
     PARAMETERS = {
