@@ -168,6 +168,7 @@ def test_sample_repository_live_code_runs_in_chromium(sample_build):
     import http.server
     import threading
 
+    from chromium import LOCAL_HOSTS, launch
     from playwright.sync_api import sync_playwright
 
     handler = functools.partial(http.server.SimpleHTTPRequestHandler, directory=str(sample_build))
@@ -177,15 +178,13 @@ def test_sample_repository_live_code_runs_in_chromium(sample_build):
     errors, asked = [], []
     try:
         with sync_playwright() as p:
-            browser = p.chromium.launch(executable_path="/usr/bin/chromium", args=[
-                "--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
-                "--disable-component-update", "--disable-sync", "--no-first-run"])
+            browser = launch(p)
             page = browser.new_page()
             page.on("pageerror", lambda e: errors.append(str(e)))
 
             def route(r):
                 host = urlsplit(r.request.url).hostname
-                if host in {"127.0.0.1", "localhost"}:
+                if host in LOCAL_HOSTS:
                     return r.continue_()
                 asked.append(r.request.url)
                 if "thebe" in r.request.url:  # a stand-in bundle: records the bootstrap call

@@ -39,20 +39,7 @@ from playwright.sync_api import sync_playwright
 ROOT = Path(__file__).resolve().parents[2]
 # GEOMECH_HTML_DIR points the check at another built site (used to test the check).
 HTML_DIR = Path(os.environ.get("GEOMECH_HTML_DIR", ROOT / "_build" / "html")).resolve()
-CHROMIUM = Path("/usr/bin/chromium")
-CHROMIUM_ARGS = [
-    "--headless",
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    "--no-first-run",
-    "--disable-quic",
-    "--dns-prefetch-disable",
-]
-LOCAL_HOSTS = {"127.0.0.1", "localhost"}
-LOCAL_SCHEMES = {"data", "blob", "about"}
+from chromium import LOCAL_HOSTS, LOCAL_SCHEMES, launch  # noqa: E402  (tests/chromium.py)
 TIMEOUT_MS = 120_000  # navigation and other Playwright calls (the largest pages, ~2.5 MB of
 #                       embedded figures and animations, took > 30 s on a loaded 2-core CI run)
 WAIT_MS = 15_000  # MathJax start-up, widget rendering
@@ -135,10 +122,8 @@ def server() -> str:
 
 @pytest.fixture(scope="module")
 def browser():
-    if not CHROMIUM.exists():
-        pytest.fail(f"{CHROMIUM} is missing: run `make setup` (installs Debian chromium)", pytrace=False)
     with sync_playwright() as pw:
-        browser = pw.chromium.launch(executable_path=str(CHROMIUM), args=CHROMIUM_ARGS)
+        browser = launch(pw)
         try:
             yield browser
         finally:

@@ -56,20 +56,7 @@ WITHOUT_WIDGETS = {
     "book/computational_notes.ipynb": "benchmark tables generated from book/_generated/benchmarks.json",
 }
 
-CHROMIUM = Path("/usr/bin/chromium")
-CHROMIUM_ARGS = [
-    "--headless",
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    "--no-first-run",
-    "--disable-quic",
-    "--dns-prefetch-disable",
-]
-LOCAL_HOSTS = {"127.0.0.1", "localhost"}
-LOCAL_SCHEMES = {"data", "blob", "about"}
+from chromium import LOCAL_HOSTS, LOCAL_SCHEMES, launch  # noqa: E402  (tests/chromium.py)
 
 TIMEOUT_MS = 30_000  # Playwright calls (navigation, locators)
 KERNEL_READY_S = 90  # page load + kernel start
@@ -237,10 +224,8 @@ def lab(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def browser():
-    if not CHROMIUM.exists():
-        pytest.fail(f"{CHROMIUM} is missing: run `make setup` (installs Debian chromium)", pytrace=False)
     with sync_playwright() as pw:
-        browser = pw.chromium.launch(executable_path=str(CHROMIUM), args=CHROMIUM_ARGS)
+        browser = launch(pw)
         try:
             yield browser
         finally:

@@ -24,19 +24,16 @@ import pytest
 from playwright.sync_api import sync_playwright
 
 from _lab import ROOT, free_port
+from chromium import launch
 
 APP = ROOT / "book" / "app" / "snake_explorer.ipynb"
 APP_SHARE = ROOT / "book" / "app" / "share"  # the app's Voila template (no CDN links)
-CHROMIUM = "/usr/bin/chromium"
-ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
-        "--disable-component-update", "--disable-sync", "--no-first-run", "--disable-quic"]
 FIGURE = ".widget-output img"
 
 
 @pytest.fixture(scope="module")
 def voila(tmp_path_factory):
     assert APP.is_file(), f"{APP} is missing"
-    assert Path(CHROMIUM).is_file(), f"{CHROMIUM} is missing: run `make setup`"
     home = tmp_path_factory.mktemp("voila")
     port = free_port()
     env = dict(os.environ, JUPYTER_CONFIG_DIR=str(home / "config"), JUPYTER_RUNTIME_DIR=str(home / "runtime"),
@@ -103,7 +100,7 @@ def test_app_redraws_when_controls_change(voila):
             r.abort()
 
     with sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=CHROMIUM, args=ARGS)
+        browser = launch(p)
         try:
             page = browser.new_page(viewport={"width": 1400, "height": 1100})
             page.route("**/*", route)
