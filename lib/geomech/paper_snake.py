@@ -30,7 +30,9 @@ Not registered: (121) defines the gait (there is nothing to derive; its derivati
 checked), and the paper has no equation (A36) (its numbering jumps from (A35) to (A37)).
 
 Importing this module registers the records (once); :func:`geomech.paper.equations` imports
-it automatically.
+it automatically. It takes the printed forms from
+:func:`geomech.snake_symbolic.transcriptions`, so the derivations (seconds of sympy) run only
+when a record is checked, not on import.
 
 Example:
     >>> from geomech import errata
@@ -74,8 +76,11 @@ _ct, _st = sp.cos(ss.theta), sp.sin(ss.theta)
 # ----------------------------------------------------------------------------- helpers
 @functools.lru_cache(maxsize=None)
 def _data() -> dict:
-    """The records of :func:`geomech.snake_symbolic.printed_equations`, by number."""
-    return {e["number"]: e for e in ss.printed_equations()}
+    """The transcriptions of :func:`geomech.snake_symbolic.transcriptions`, by number.
+
+    Their derivations run only when a record is checked (importing this module stays quick).
+    """
+    return {e["number"]: e for e in ss.transcriptions()}
 
 
 def _printed(number: str) -> sp.ImmutableMatrix:
@@ -86,7 +91,7 @@ def _printed(number: str) -> sp.ImmutableMatrix:
 
 def _derived_of(number: str):
     """A ``derived`` callable returning snake_symbolic's derivation for ``number``."""
-    return lambda: _data()[number]["derived"]
+    return lambda: _data()[number]["derived"]()
 
 
 def _M(rows) -> sp.ImmutableMatrix:
@@ -211,7 +216,7 @@ _add("(109) general", "3.2", "the middle matrix of (109) as the inverse adjoint 
 
 def _claims_109_pose():
     middle = _data()["(109) general"]["printed"]
-    ad_h2 = _data()["(109)"]["derived"]
+    ad_h2 = _data()["(109)"]["derived"]()
     relative = middle.subs({ss.x: _h, ss.y: 0, ss.theta: 0})
     return [
         Claim(r"\mathrm{Ad}^{-1}_{h_2,g_2}", ad_h2,

@@ -52,6 +52,7 @@ __all__ = [
     "connection_parts",
     "connection",
     "printed_equations",
+    "transcriptions",
 ]
 
 L = sp.Symbol("L", positive=True)
@@ -288,12 +289,29 @@ def _compare(printed, derived) -> bool:
     return _is_zero(printed - derived, None)
 
 
+class _Deferred:
+    """``d[key]`` of a dict computed by ``make()`` on first use (the derivations are slow)."""
+
+    def __init__(self, make):
+        self._make = make
+
+    def __getitem__(self, key):
+        return self._make()[key]
+
+
 @functools.lru_cache(maxsize=None)
-def _printed_equations() -> tuple:
+def transcriptions() -> tuple:
+    """The printed equations of :func:`printed_equations`, without derivations or comparisons.
+
+    Each record has the keys of :func:`printed_equations` but ``literal_match`` and
+    ``match``, and its ``derived`` is a zero-argument callable (the derivation runs when
+    called). Transcribing is quick; deriving and comparing take seconds, which
+    :mod:`geomech.paper_snake` defers until a record is checked.
+    """
     c1, s1, c2, s2 = sp.cos(alpha1), sp.sin(alpha1), sp.cos(alpha2), sp.sin(alpha2)
     ct, st = sp.cos(theta), sp.sin(theta)
-    fr = _frames(True)
-    J = _jacobians()
+    fr = _Deferred(lambda: _frames(True))
+    J = _Deferred(_jacobians)
     v = velocity_vector()
     xi = sp.Matrix([xi_x, xi_y, xi_theta])
     h = L / 2
@@ -308,124 +326,122 @@ def _printed_equations() -> tuple:
                 "printed": printed,
                 "typographic_fixes": fixes,
                 "printed_fixed": fixed,
-                "derived": derived,
-                "literal_match": _compare(printed, derived),
-                "match": _compare(fixed, derived),
+                "derived": functools.cache(derived),
                 "note": note,
             }
         )
 
     # ---- frames (Section 3.1, Appendix D)
     add("(102)", "h2 (front end of link 2)",
-        _M([[ct, -st, x + h * ct], [st, ct, y + h * st], [0, 0, 1]]), fr["h2"])
+        _M([[ct, -st, x + h * ct], [st, ct, y + h * st], [0, 0, 1]]), lambda: fr["h2"])
     lit104 = _M([[sp.cos(theta + alpha1), -sp.sin(theta + alpha1), x + L * sp.cos(theta + alpha1) + h * ct],
                  [st * (theta + alpha1), ct * (theta + alpha1), y + L * sp.sin(theta + alpha1) + h * st],
                  [0, 0, 1]])
     fix104 = _M([[sp.cos(theta + alpha1), -sp.sin(theta + alpha1), x + L * sp.cos(theta + alpha1) + h * ct],
                  [sp.sin(theta + alpha1), sp.cos(theta + alpha1), y + L * sp.sin(theta + alpha1) + h * st],
                  [0, 0, 1]])
-    add("(104)", "h1 (front end of link 1)", lit104, fr["h1"],
+    add("(104)", "h1 (front end of link 1)", lit104, lambda: fr["h1"],
         fixes="second row prints 'sin theta(theta + alpha1)', 'cos theta(theta + alpha1)' for "
               "sin(theta + alpha1), cos(theta + alpha1) (as in (A24))",
         fixed=fix104)
     add("(105)", "f2 (rear end of link 2)",
-        _M([[ct, -st, x - h * ct], [st, ct, y - h * st], [0, 0, 1]]), fr["f2"])
+        _M([[ct, -st, x - h * ct], [st, ct, y - h * st], [0, 0, 1]]), lambda: fr["f2"])
     d = alpha2 - theta
     add("(107)", "f3 (rear end of link 3)",
         _M([[sp.cos(d), sp.sin(d), x - L * sp.cos(d) - h * ct],
-            [-sp.sin(d), sp.cos(d), y + L * sp.sin(d) - h * st], [0, 0, 1]]), fr["f3"],
+            [-sp.sin(d), sp.cos(d), y + L * sp.sin(d) - h * st], [0, 0, 1]]), lambda: fr["f3"],
         note="correct: the heading of link 3 is theta - alpha2, written with cos(alpha2 - theta) = "
              "cos(theta - alpha2) and sin(alpha2 - theta) = -sin(theta - alpha2); the text before "
              "(106) says 'end of the second link' for the third")
     add("(A18)", "f1 relative to h2 (joint 1)", _M([[c1, -s1, 0], [s1, c1, 0], [0, 0, 1]]),
-        S.compose(S.inverse(fr["h2"]), fr["f1"]), note="rotation by +alpha1")
+        lambda: S.compose(S.inverse(fr["h2"]), fr["f1"]), note="rotation by +alpha1")
     add("(A20)", "f1 (rear end of link 1)",
         _M([[sp.cos(theta + alpha1), -sp.sin(theta + alpha1), x + h * ct],
-            [sp.sin(theta + alpha1), sp.cos(theta + alpha1), y + h * st], [0, 0, 1]]), fr["f1"],
+            [sp.sin(theta + alpha1), sp.cos(theta + alpha1), y + h * st], [0, 0, 1]]), lambda: fr["f1"],
         note="printed twice")
     add("(A22)", "g1 (centre of link 1)",
         _M([[sp.cos(theta + alpha1), -sp.sin(theta + alpha1), x + h * sp.cos(theta + alpha1) + h * ct],
             [sp.sin(theta + alpha1), sp.cos(theta + alpha1), y + h * sp.sin(theta + alpha1) + h * st],
-            [0, 0, 1]]), fr["g1"])
-    add("(A24)", "h1 (front end of link 1)", fix104, fr["h1"])
+            [0, 0, 1]]), lambda: fr["g1"])
+    add("(A24)", "h1 (front end of link 1)", fix104, lambda: fr["h1"])
     add("(A25)", "h3 relative to f2 (joint 2)", _M([[c2, s2, 0], [-s2, c2, 0], [0, 0, 1]]),
-        S.compose(S.inverse(fr["f2"]), fr["h3"]),
+        lambda: S.compose(S.inverse(fr["f2"]), fr["h3"]),
         note="rotation by -alpha2: joint angles are 'front link relative to rear link' at both joints")
     add("(A26)", "h3 (front end of link 3)",
-        _M([[sp.cos(d), sp.sin(d), x - h * ct], [-sp.sin(d), sp.cos(d), y - h * st], [0, 0, 1]]), fr["h3"])
+        _M([[sp.cos(d), sp.sin(d), x - h * ct], [-sp.sin(d), sp.cos(d), y - h * st], [0, 0, 1]]), lambda: fr["h3"])
     add("(A28)", "g3 (centre of link 3)",
         _M([[sp.cos(d), sp.sin(d), x - h * sp.cos(d) - h * ct],
-            [-sp.sin(d), sp.cos(d), y + h * sp.sin(d) - h * st], [0, 0, 1]]), fr["g3"])
+            [-sp.sin(d), sp.cos(d), y + h * sp.sin(d) - h * st], [0, 0, 1]]), lambda: fr["g3"])
     add("(A30)", "f3 (rear end of link 3)",
         _M([[sp.cos(d), sp.sin(d), x - L * sp.cos(d) - h * ct],
-            [-sp.sin(d), sp.cos(d), y + L * sp.sin(d) - h * st], [0, 0, 1]]), fr["f3"])
+            [-sp.sin(d), sp.cos(d), y + L * sp.sin(d) - h * st], [0, 0, 1]]), lambda: fr["f3"])
 
     # ---- velocities (Section 3.2, Appendix D)
-    add("(108)", "J_g2", sp.Matrix.hstack(sp.eye(3), sp.zeros(3, 2)), J["g2"])
+    add("(108)", "J_g2", sp.Matrix.hstack(sp.eye(3), sp.zeros(3, 2)), lambda: J["g2"])
     xp, yp, tp = sp.symbols("x y theta", real=True)
     add("(109) general", "Ad^-1 of a pose (x, y, theta)",
         _M([[sp.cos(tp), sp.sin(tp), xp * sp.sin(tp) - yp * sp.cos(tp)],
             [-sp.sin(tp), sp.cos(tp), xp * sp.cos(tp) + yp * sp.sin(tp)], [0, 0, 1]]),
-        _Adinv(S.se2_matrix(xp, yp, tp)),
+        lambda: _Adinv(S.se2_matrix(xp, yp, tp)),
         note="correct as Ad_{g^-1} of a pose (x, y, theta), but here (x, y, theta) must be the "
              "pose of h2 relative to g2, (L/2, 0, 0), not g2's world pose of eq. (100)")
-    add("(109)", "Ad^-1_{h2,g2}", _M([[1, 0, 0], [0, 1, h], [0, 0, 1]]), _Adinv(_T(h)))
-    add("(110)", "xi_h2", _M([xi_x, xi_y + xi_theta * h, xi_theta]), J["h2"] * v)
+    add("(109)", "Ad^-1_{h2,g2}", _M([[1, 0, 0], [0, 1, h], [0, 0, 1]]), lambda: _Adinv(_T(h)))
+    add("(110)", "xi_h2", _M([xi_x, xi_y + xi_theta * h, xi_theta]), lambda: J["h2"] * v)
     xg1 = _M([xi_x * c1 + (xi_y + xi_theta * h) * s1,
               -xi_x * s1 + h * (xi_theta + alphadot1) + (xi_y + xi_theta * h) * c1,
               xi_theta + alphadot1])
-    add("(111)", "xi_g1 (the vector Ad^-1_{h1,g1} acts on)", xg1, J["g1"] * v)
-    add("(A34)", "xi_g1", xg1, J["g1"] * v)
+    add("(111)", "xi_g1 (the vector Ad^-1_{h1,g1} acts on)", xg1, lambda: J["g1"] * v)
+    add("(A34)", "xi_g1", xg1, lambda: J["g1"] * v)
     lit112 = _M([xi_x * c1 + (xi_y + xi_theta * h) * s1,
                  -xi_x * s1 + L * (xi_theta + alphadot1) + (xi_y + xi_theta * h),
                  xi_theta + alphadot1])
     fixed_h1 = _M([xi_x * c1 + (xi_y + xi_theta * h) * s1,
                    -xi_x * s1 + L * (xi_theta + alphadot1) + (xi_y + xi_theta * h) * c1,
                    xi_theta + alphadot1])
-    add("(112)", "xi_h1", lit112, J["h1"] * v,
+    add("(112)", "xi_h1", lit112, lambda: J["h1"] * v,
         note="ERROR: the factor cos(alpha1) of (xi_y + xi_theta L/2) is missing in the second row "
              "(the appendix's (A35) has it)")
-    add("(A35)", "xi_h1", fixed_h1, J["h1"] * v)
-    add("(113)", "xi_f2", _M([xi_x, xi_y - xi_theta * h, xi_theta]), J["f2"] * v)
+    add("(A35)", "xi_h1", fixed_h1, lambda: J["h1"] * v)
+    add("(113)", "xi_f2", _M([xi_x, xi_y - xi_theta * h, xi_theta]), lambda: J["f2"] * v)
     lit114 = _M([xi_x * c2 - (xi_y - xi_theta * h) * s2,
                  xi_x * s2 - L * (xi_theta - alphadot2) + (xi_y - xi_theta * h) ** c2,
                  xi_theta - alphadot2])
     fix114 = _M([xi_x * c2 - (xi_y - xi_theta * h) * s2,
                  xi_x * s2 - L * (xi_theta - alphadot2) + (xi_y - xi_theta * h) * c2,
                  xi_theta - alphadot2])
-    add("(114)", "xi_f3 (rear end of link 3)", lit114, J["f3"] * v,
+    add("(114)", "xi_f3 (rear end of link 3)", lit114, lambda: J["f3"] * v,
         fixes="'(xi_y - xi_theta L/2)^{cos alpha2}' is a product with cos(alpha2), not a power",
         fixed=fix114,
         note="the text calls it the velocity of 'the nearer end of member 3', but (114) is xi_f3, "
              "the far end; the nearer end h3 is (A38)")
     add("(A38)", "xi_h3", _M([xi_x * c2 - (xi_y - xi_theta * h) * s2,
                               xi_x * s2 + (xi_y - xi_theta * h) * c2,
-                              xi_theta - alphadot2]), J["h3"] * v)
+                              xi_theta - alphadot2]), lambda: J["h3"] * v)
     add("(A40)", "xi_g3", _M([xi_x * c2 - (xi_y - xi_theta * h) * s2,
                               xi_x * s2 - h * (xi_theta - alphadot2) + (xi_y - xi_theta * h) * c2,
-                              xi_theta - alphadot2]), J["g3"] * v)
+                              xi_theta - alphadot2]), lambda: J["g3"] * v)
     add("(115)", "J_g1", _M([[c1, s1, h * s1, 0, 0], [-s1, c1, h * (1 + c1), h, 0], [0, 0, 1, 1, 0]]),
-        J["g1"])
-    add("(116)", "J_g2", sp.Matrix.hstack(sp.eye(3), sp.zeros(3, 2)), J["g2"],
+        lambda: J["g1"])
+    add("(116)", "J_g2", sp.Matrix.hstack(sp.eye(3), sp.zeros(3, 2)), lambda: J["g2"],
         note="the column vector prints 'zeta-dot_1' for alpha-dot_1")
     garbled = sp.Symbol("J^b_{J_3}")
     lit117 = _M([[c2, -s2, garbled, h * s2, 0], [s2, c2, -h * (1 + c2), 0, h], [0, 0, 1, 0, 1]])
     fix117 = _M([[c2, -s2, h * s2, 0, 0], [s2, c2, -h * (1 + c2), 0, h], [0, 0, 1, 0, 1]])
-    add("(117)", "J_g3", lit117, J["g3"],
+    add("(117)", "J_g3", lit117, lambda: J["g3"],
         fixes="first row: the overbrace label 'J^b_{g3}' and its column [L/2, 0] were typeset "
               "into the matrix; the row reads [cos a2, -sin a2, (L/2) sin a2, 0, 0]",
         fixed=fix117,
         note="ERROR: entry (3, 5) is printed +1; it is -1 (xi_theta_3 = xi_theta - alphadot2, as "
              "(A38)-(A40) state): link 3 turns by -alpha2 relative to link 2 (eq. (A25))")
     add("(118)", "Pfaffian constraints",
-        _M([[-s1, c1, h * (1 + c1), h, 0], [0, 1, 0, 0, 0], [s2, c2, -h * (1 + c2), 0, h]]), pfaffian(),
+        _M([[-s1, c1, h * (1 + c1), h, 0], [0, 1, 0, 0, 0], [s2, c2, -h * (1 + c2), 0, h]]), lambda: pfaffian(),
         note="consistent with the y rows of the correct J_g1, J_g2, J_g3 (the sign error of (117) "
              "is in a row that does not enter)")
     Dp = paper_D()
     add("(119)", "local connection A",
-        _M([[h * (c2 + 1), h * (c1 + 1)], [0, 0], [s2, s1]]) / Dp, connection(),
+        _M([[h * (c2 + 1), h * (c1 + 1)], [0, 0], [s2, s1]]) / Dp, lambda: connection(),
         note="correct, with D of (120); xi = A alpha_dot (no minus sign)")
-    add("(120)", "D", Dp, constraint_determinant() / h,
+    add("(120)", "D", Dp, lambda: constraint_determinant() / h,
         note="det of the constraints on xi is (L/2) D; the paper drops the factor L/2, which "
              "cancels against the common factor L/2 of the Cramer numerator. D = 4 sin((a1-a2)/2) "
              "cos(a1/2) cos(a2/2): zero on the diagonal a1 = a2")
@@ -434,7 +450,7 @@ def _printed_equations() -> tuple:
     p = sp.Symbol("phi", real=True)
     A = sp.Symbol("A", positive=True)
     add("(122)", "time derivative of the gait (121)",
-        _M([A * sp.cos(t), -A * sp.cos(t + p)]), sp.Matrix([A * sp.sin(t), -A * sp.sin(t + p)]).diff(t),
+        _M([A * sp.cos(t), -A * sp.cos(t + p)]), lambda: sp.Matrix([A * sp.sin(t), -A * sp.sin(t + p)]).diff(t),
         note="correct derivative of (121) with A = 40 (degrees, so the rates are in deg/s) and "
              "phi = 25 (unit not printed: degrees or radians); period 2 pi = 6.28 s, not the 6.5 s "
              "of Section 4")
@@ -460,3 +476,22 @@ def printed_equations() -> list:
         * ``note``: what differs and why.
     """
     return [dict(e) for e in _printed_equations()]
+
+
+@functools.lru_cache(maxsize=None)
+def _printed_equations() -> tuple:
+    out = []
+    for e in transcriptions():
+        derived = e["derived"]()
+        out.append({
+            "number": e["number"],
+            "quantity": e["quantity"],
+            "printed": e["printed"],
+            "typographic_fixes": e["typographic_fixes"],
+            "printed_fixed": e["printed_fixed"],
+            "derived": derived,
+            "literal_match": _compare(e["printed"], derived),
+            "match": _compare(e["printed_fixed"], derived),
+            "note": e["note"],
+        })
+    return tuple(out)
