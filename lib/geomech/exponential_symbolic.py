@@ -54,11 +54,14 @@ x, y, theta = sp.symbols("x y theta", real=True)
 xdot, ydot, thetadot = sp.symbols("xdot ydot thetadot", real=True)
 #: Its second derivatives at ``t`` (they must drop out of every velocity).
 xddot, yddot, thetaddot = sp.symbols("xddot yddot thetaddot", real=True)
-#: Time and the time step ``delta_t`` of paper eqs. (28)-(33).
+#: Time ``t`` of paper eqs. (28)-(33).
 t = sp.Symbol("t", real=True)
+#: The time step ``delta_t`` of paper eqs. (28)-(33).
 dt = sp.Symbol("delta_t", positive=True)
 
+#: The pose symbols ``(x, y, theta)``, in the tangent order of the book.
 POSE = (x, y, theta)
+#: The rate symbols ``(x_dot, y_dot, theta_dot)``.
 RATES = (xdot, ydot, thetadot)
 _ACCELERATIONS = (xddot, yddot, thetaddot)
 _SIDES = ("right", "left")

@@ -55,10 +55,16 @@ __all__ = [
     "transcriptions",
 ]
 
+#: The length ``L`` of each link (paper Section 3.1).
 L = sp.Symbol("L", positive=True)
+#: The joint angles ``alpha_1`` (front joint, link 1 relative to link 2) and ``alpha_2``
+#: (rear joint, link 2 relative to link 3), the shape of paper eq. (99).
 alpha1, alpha2 = sp.symbols("alpha_1 alpha_2", real=True)
+#: The world pose ``(x, y, theta)`` of the body link ``g_2`` (paper eq. (100)).
 x, y, theta = sp.symbols("x y theta", real=True)
+#: The body velocity ``xi = (xi_x, xi_y, xi_theta)`` of ``g_2``.
 xi_x, xi_y, xi_theta = sp.symbols("xi_x xi_y xi_theta", real=True)
+#: The joint rates ``alpha_dot_1``, ``alpha_dot_2``.
 alphadot1, alphadot2 = sp.symbols("alphadot_1 alphadot_2", real=True)
 
 

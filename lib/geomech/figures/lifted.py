@@ -44,10 +44,12 @@ COLORS = {
     "h": OKABE_ITO["green"],
     "field": "0.6",
 }
-#: The default moving body, with pose ``g`` and coordinate velocity ``g_dot`` (forward at about
-#: 1 while turning left at 0.5 rad/s), and the acting element ``h`` of the figures.
+#: The default pose ``g = (x, y, theta)`` of the moving body of the figures.
 DEFAULT_G = (1.5, 0.5, np.pi / 6)
+#: The default coordinate velocity ``g_dot = (x_dot, y_dot, theta_dot)`` of the moving body
+#: (forward at about 1 while turning left at 0.5 rad/s).
 DEFAULT_G_DOT = (0.85, 0.5, 0.5)
+#: The default acting element ``h = (x, y, theta)`` of the figures.
 DEFAULT_H = (1.0, 0.5, np.pi / 3)
 
 _ARC_RADIUS = 0.55

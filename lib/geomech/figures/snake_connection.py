@@ -25,8 +25,9 @@ from .snake_frames import SnakeArtist, _check_snake
 
 __all__ = ["axle_figure", "determinant_map", "crossing_figure", "REGULAR_SHAPE", "SINGULAR_SHAPE"]
 
-#: The shapes of :func:`axle_figure`: off and on the diagonal alpha_1 = alpha_2.
+#: The regular shape ``(alpha_1, alpha_2)`` of :func:`axle_figure`, off the diagonal.
 REGULAR_SHAPE = (1.0, 0.5)
+#: The singular shape of :func:`axle_figure`, on the diagonal ``alpha_1 = alpha_2`` (``D = 0``).
 SINGULAR_SHAPE = (0.75, 0.75)
 _MARK = OKABE_ITO["black"]
 
