@@ -762,26 +762,35 @@ class KinematicSnake:
         d_hi = np.concatenate([det[idx + 1], det[on + 1]])[order]
         # Regula falsi with the Illinois modification, safeguarded by bisection: the bracket
         # [lo, hi] keeps the sign change and shrinks to a few ulps in ~5-10 evaluations of D
-        # (plain bisection needs ~45).
-        kept = np.zeros(lo.size, dtype=np.int8)  # +1: hi was replaced last, -1: lo was
+        # (plain bisection needs ~45). The bracketing runs on Python floats, one root at a
+        # time (a crossing or two per period: numpy's per-call overhead on arrays that small
+        # would cost more than the arithmetic); D is evaluated for all open brackets at once.
+        lo, hi, d_lo, d_hi = lo.tolist(), hi.tolist(), d_lo.tolist(), d_hi.tolist()
+        kept = [0] * len(lo)  # +1: hi was replaced last, -1: lo was
         for _ in range(100):
-            active = (hi - lo) > 4.0 * np.spacing(np.maximum(np.abs(lo), np.abs(hi)))
-            if not active.any():
+            active = [k for k in range(len(lo))
+                      if hi[k] - lo[k] > 4.0 * math.ulp(max(abs(lo[k]), abs(hi[k])))]
+            if not active:
                 break
-            with np.errstate(divide="ignore", invalid="ignore"):
-                x = hi - d_hi * ((hi - lo) / (d_hi - d_lo))
-            inside = (x > lo) & (x < hi)
-            x = np.where(inside, x, 0.5 * (lo + hi))
-            a_x, _ = self._gait_samples(gait, x, rates=False)
-            d_x = self.constraint_determinant(a_x)
-            zero = active & (d_x == 0.0)
-            new_hi = active & ~zero & (np.sign(d_x) == np.sign(d_hi))  # root in [lo, x]
-            new_lo = active & ~zero & ~new_hi  # root in [x, hi]
-            d_lo = np.where(new_hi & (kept == 1), 0.5 * d_lo, d_lo)
-            d_hi = np.where(new_lo & (kept == -1), 0.5 * d_hi, d_hi)
-            hi, d_hi = np.where(new_hi | zero, x, hi), np.where(new_hi, d_x, d_hi)
-            lo, d_lo = np.where(new_lo | zero, x, lo), np.where(new_lo, d_x, d_lo)
-            kept = np.where(new_hi, 1, np.where(new_lo, -1, kept)).astype(np.int8)
+            xs = []
+            for k in active:
+                slope = d_hi[k] - d_lo[k]
+                x = hi[k] - d_hi[k] * ((hi[k] - lo[k]) / slope) if slope != 0.0 else math.nan
+                xs.append(x if lo[k] < x < hi[k] else 0.5 * (lo[k] + hi[k]))
+            a_x, _ = self._gait_samples(gait, np.array(xs), rates=False)
+            d_xs = self._cramer(np.ascontiguousarray(a_x), with_numerator=False)[1]
+            for k, x, d_x in zip(active, xs, np.broadcast_to(d_xs, (len(xs),)).tolist()):
+                if d_x == 0.0:  # landed on the root
+                    lo[k] = hi[k] = x
+                elif (d_x > 0.0) == (d_hi[k] > 0.0):  # root in [lo, x]
+                    if kept[k] == 1:
+                        d_lo[k] *= 0.5
+                    hi[k], d_hi[k], kept[k] = x, d_x, 1
+                else:  # root in [x, hi]
+                    if kept[k] == -1:
+                        d_hi[k] *= 0.5
+                    lo[k], d_lo[k], kept[k] = x, d_x, -1
+        lo, hi = np.array(lo), np.array(hi)
         roots = 0.5 * (lo + hi)
         a, ad, n, det_r, scale = self._xi_direct(gait, roots)
         ratio = np.linalg.norm(n, axis=-1) / scale
