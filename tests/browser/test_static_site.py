@@ -28,6 +28,7 @@ import http.server
 import os
 import re
 import threading
+import time
 from html.parser import HTMLParser
 from pathlib import Path
 from urllib.parse import urlsplit
@@ -140,6 +141,16 @@ class _Recorder:
         self.page_errors: list[str] = []
         self.console_errors: list[str] = []
         self.failed_loads: list[str] = []
+        self.in_flight: dict = {}  # request -> time it started (time.monotonic)
+        self.last_change = time.monotonic()
+
+    def on_request(self, request) -> None:
+        self.in_flight[request] = time.monotonic()
+        self.last_change = time.monotonic()
+
+    def on_request_done(self, request) -> None:
+        self.in_flight.pop(request, None)
+        self.last_change = time.monotonic()
 
     def is_local(self, url: str) -> bool:
         parts = urlsplit(url)
@@ -160,6 +171,7 @@ class _Recorder:
             self.broken.append(f"HTTP {response.status}: {response.url}")
 
     def on_request_failed(self, request) -> None:
+        self.on_request_done(request)
         if self.is_local(request.url):
             self.broken.append(f"{request.failure}: {request.url}")
 
@@ -183,6 +195,20 @@ class _Recorder:
 
     def on_page_error(self, error) -> None:
         self.page_errors.append(str(error))
+
+
+def _wait_quiet(page, rec: _Recorder, what: str, quiet_s: float = 0.5) -> None:
+    """Wait until no request has been in flight for ``quiet_s`` (like Playwright's
+    ``networkidle``), failing after TIMEOUT_MS with the requests still pending."""
+    deadline = time.monotonic() + TIMEOUT_MS / 1000
+    while time.monotonic() < deadline:
+        page.wait_for_timeout(100)  # lets Playwright deliver the request events
+        if not rec.in_flight and time.monotonic() - rec.last_change >= quiet_s:
+            return
+    now = time.monotonic()
+    pending = [f"{r.resource_type} {r.url[:160]} (pending {now - t0:.0f} s)" for r, t0 in rec.in_flight.items()]
+    raise AssertionError(f"the page's requests did not settle within {TIMEOUT_MS // 1000} s ({what}); "
+                         f"still pending:\n" + _bullets(pending or ["none (requests kept starting)"]))
 
 
 def _bullets(items: list[str]) -> str:
@@ -249,6 +275,8 @@ def test_page(rel: str, server: str, browser) -> None:
     page = context.new_page()
     page.on("response", rec.on_response)
     page.on("requestfailed", rec.on_request_failed)
+    page.on("request", rec.on_request)
+    page.on("requestfinished", rec.on_request_done)
     page.on("websocket", rec.on_websocket)
     page.on("console", rec.on_console)
     page.on("pageerror", rec.on_page_error)
@@ -261,7 +289,7 @@ def test_page(rel: str, server: str, browser) -> None:
             page.wait_for_url(f"**/{target.relative_to(HTML_DIR).as_posix()}")
             page.wait_for_load_state("load")
             facts = _facts(target.relative_to(HTML_DIR).as_posix())
-        page.wait_for_load_state("networkidle")
+        _wait_quiet(page, rec, "after the load event")
 
         not_loaded = page.evaluate(_WAIT_FOR_IMAGES)
         if not_loaded:
@@ -313,7 +341,7 @@ def test_page(rel: str, server: str, browser) -> None:
             if "Error displaying widget" in page.inner_text("body"):
                 problems.append("page shows 'Error displaying widget'")
 
-        page.wait_for_load_state("networkidle")
+        _wait_quiet(page, rec, "after the checks")
         shots = os.environ.get("GEOMECH_SCREENSHOT_DIR")
         if shots:
             out = Path(shots) / (rel.replace("/", "__") + ".png")
