@@ -52,3 +52,13 @@ def test_every_public_name_is_in_the_api_reference():
         if not candidates & anchors:
             missing.append(f"{module}.{name}")
     assert not missing, f"not in the API reference (book/api/*.md): {missing}"
+
+
+@pytest.mark.skipif(not API_DIR.is_dir(), reason="book not built (make book)")
+def test_the_index_lists_functions_and_glossary_terms_and_is_linked():
+    site = API_DIR.parents[1]
+    index = (site / "genindex.html").read_text(encoding="utf-8")
+    for entry in ("set_num_threads()", "KinematicSnake", "gait", "local connection"):
+        assert entry in index, f"the index has no entry {entry!r}"
+    intro = (site / "book" / "intro.html").read_text(encoding="utf-8")
+    assert re.search(r'<a[^>]+href="\.\./genindex\.html"', intro), "the introduction does not link to the index"
