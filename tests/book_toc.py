@@ -12,7 +12,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 TOC = ROOT / "_toc.yml"
 
-__all__ = ["ROOT", "TOC", "toc_entries"]
+__all__ = ["ROOT", "TOC", "toc_entries", "source_of"]
 
 
 def toc_entries(toc: Path = TOC) -> list[str]:
@@ -39,3 +39,12 @@ def toc_entries(toc: Path = TOC) -> list[str]:
 
     walk(data)
     return entries
+
+
+def source_of(entry: str) -> Path:
+    """The source file of a table-of-contents entry: its notebook, else its Markdown page."""
+    for suffix in (".ipynb", ".md"):
+        path = ROOT / f"{entry}{suffix}"
+        if path.exists():
+            return path
+    raise FileNotFoundError(f"{entry}: no {entry}.ipynb or {entry}.md")

@@ -74,3 +74,17 @@ def rng(request) -> np.random.Generator:
 
 def assert_se2_close(a: SE2, b: SE2, rtol: float = RTOL, atol: float = ATOL) -> None:
     np.testing.assert_allclose(a.as_matrix(), b.as_matrix(), rtol=rtol, atol=atol)
+
+
+@pytest.fixture(scope="module")
+def browser():
+    """Debian's headless Chromium (tests/chromium.py), one per test module (browser and live tests)."""
+    from chromium import launch
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as pw:
+        browser = launch(pw)
+        try:
+            yield browser
+        finally:
+            browser.close()

@@ -12,7 +12,7 @@ import json
 import re
 
 import pytest
-from book_toc import ROOT, toc_entries
+from book_toc import ROOT, source_of, toc_entries
 
 GREEK = {
     "alpha", "beta", "gamma", "delta", "epsilon", "varepsilon", "zeta", "eta", "theta", "vartheta",
@@ -32,28 +32,28 @@ def _commands(text: str) -> set[str]:
 def _chapter_texts() -> dict[str, str]:
     texts = {}
     for entry in toc_entries():
-        nb = ROOT / f"{entry}.ipynb"
-        md = ROOT / f"{entry}.md"
-        if nb.exists():
-            cells = json.loads(nb.read_text(encoding="utf-8"))["cells"]
+        source = source_of(entry)
+        if source.suffix == ".ipynb":
+            cells = json.loads(source.read_text(encoding="utf-8"))["cells"]
             texts[entry] = "\n".join("".join(c["source"]) for c in cells if c["cell_type"] == "markdown")
-        elif md.exists() and md.name != "notation.md":
-            texts[entry] = md.read_text(encoding="utf-8")
+        elif source != NOTATION_PAGE:
+            texts[entry] = source.read_text(encoding="utf-8")
     return texts
 
 
-NOTATION = (ROOT / "book" / "notation.md").read_text(encoding="utf-8")
-EXPLAINED = _commands(NOTATION)
+NOTATION_PAGE = ROOT / "book" / "notation.md"
+EXPLAINED = _commands(NOTATION_PAGE.read_text(encoding="utf-8"))
+TEXTS = _chapter_texts()
 
 
-@pytest.mark.parametrize("entry", sorted(_chapter_texts()))
+@pytest.mark.parametrize("entry", sorted(TEXTS))
 def test_every_greek_letter_and_mark_is_on_the_notation_page(entry):
-    used = _commands(_chapter_texts()[entry]) & (GREEK | MARKS)
+    used = _commands(TEXTS[entry]) & (GREEK | MARKS)
     missing = ", ".join("\\" + c for c in sorted(used - EXPLAINED))
     assert not missing, f"{entry} uses {missing}, which book/notation.md does not explain"
 
 
 def test_the_check_sees_the_chapters_symbols():
     """The pattern finds the book's core symbols (a check that cannot see them would pass vacuously)."""
-    seen = set().union(*(_commands(t) for t in _chapter_texts().values()))
+    seen = set().union(*(_commands(t) for t in TEXTS.values()))
     assert {"xi", "alpha", "theta", "mathfrak", "hat"} <= seen

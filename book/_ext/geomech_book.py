@@ -28,7 +28,7 @@ __all__ = ["setup"]
 _AFTER_THEME = 510
 
 
-def _twin(app, pagename: str, source: Path, outdir: Path) -> tuple[str, str] | None:
+def _twin(pagename: str, source: Path, outdir: Path) -> tuple[str, str] | None:
     """Write the other format of ``source`` next to the copied sources; (url suffix, label)."""
     import jupytext
 
@@ -58,7 +58,7 @@ def add_twin_download(app, pagename, templatename, context, doctree):
     if group is None:
         return
     source = Path(app.env.doc2path(pagename))
-    twin = _twin(app, pagename, source, Path(app.outdir))
+    twin = _twin(pagename, source, Path(app.outdir))
     if twin is None:
         return
     rel, text = twin

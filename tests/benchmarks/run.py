@@ -49,7 +49,8 @@ from geomech import SE2, KinematicSnake, paper_gait  # noqa: E402
 SECTIONS = ("se2", "single", "snake", "widgets", "import", "notebooks")
 # Timed with the process's CPU clock: XLA computes on its own threads, and geomech splits large
 # batches over threads ("geomech (1 thread)" is the same call on the calling thread only).
-THREADED = ("jaxlie (jit)", "geomech")
+JAX = ("jaxlie (jit)",)
+THREADED = JAX + ("geomech",)
 ONE = "geomech (1 thread)"
 
 
@@ -199,19 +200,13 @@ def bench_se2(rep: Report, quick: bool):
                exp_ns / adj_ns, "x", 1.0, ">=", details={"exp_ns": exp_ns, "adjoint_ns": adj_ns}, group="se2")
 
 
-_ADD_POOL = {}
-
-
 def _threaded_add(a, b):
-    """``a + b`` into fresh memory, in contiguous parts on geomech's number of threads."""
-    from concurrent.futures import ThreadPoolExecutor
+    """``a + b`` into fresh memory, split over threads by geomech's own block runner (as ``g @ h``)."""
+    from geomech.se2 import _for_blocks
 
-    k = geomech.get_num_threads()
-    pool = _ADD_POOL.get(k) or _ADD_POOL.setdefault(k, ThreadPoolExecutor(k))
-    out = np.empty_like(a)
-    edges = np.linspace(0, a.size, k + 1).astype(int)
-    parts = [slice(edges[i], edges[i + 1]) for i in range(k)]
-    list(pool.map(lambda sl: np.add(a[sl], b[sl], out=out[sl]), parts))
+    a2, b2 = a.reshape(-1, 4), b.reshape(-1, 4)
+    out = np.empty_like(a2)
+    _for_blocks(a2.shape[0], lambda sl: np.add(a2[sl], b2[sl], out=out[sl]))
     return out
 
 
@@ -244,7 +239,7 @@ def bench_single(rep: Report, quick: bool):
         print(f"SE(2) single {op}", flush=True)
         cont = single_contenders(op, x1, g1, h1, peers)
         loops = {k: per_call(f, 0.02 if quick else 0.05) for k, f in cont.items()}
-        samples = interleaved(cont, repeats=3 if quick else 9, loops=loops, threaded=("jaxlie (jit)",))
+        samples = interleaved(cont, repeats=3 if quick else 9, loops=loops, threaded=JAX)
         rows = {k: s.as_dict(scale=1e6) for k, s in samples.items()}  # us per call
         rep.results["single"][op] = rows
         for k, v in rows.items():

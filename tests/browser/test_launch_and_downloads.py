@@ -22,18 +22,11 @@ from urllib.parse import parse_qsl, unquote, urlsplit
 
 import pytest
 import yaml
-from book_toc import toc_entries
+from book_toc import source_of, toc_entries
 
 ROOT = Path(__file__).resolve().parents[2]
 HTML_DIR = Path(os.environ.get("GEOMECH_HTML_DIR", ROOT / "_build" / "html")).resolve()
 CONFIG = yaml.safe_load((ROOT / "_config.yml").read_text())
-
-
-def _source(page: str) -> Path:
-    for suffix in (".ipynb", ".md"):
-        if (ROOT / f"{page}{suffix}").exists():
-            return ROOT / f"{page}{suffix}"
-    raise FileNotFoundError(page)
 
 
 def _links(page_html: str) -> list[str]:
@@ -67,7 +60,7 @@ def test_every_page_offers_ipynb_and_md(page):
     files = {s: (HTML_DIR / page).parent / h for s, h in downloads.items()}
     for suffix, path in files.items():
         assert path.resolve().is_file(), f"{page}: the {suffix} download {path} does not exist"
-    source = _source(page)
+    source = source_of(page)
     original = jupytext.read(source)
     for suffix, path in files.items():
         copy = jupytext.read(path.resolve())
@@ -80,7 +73,7 @@ def test_launch_and_repository_buttons_appear_exactly_with_a_repository():
     for page in PAGES:
         page_html = (HTML_DIR / f"{page}.html").read_text()
         assert ("repository-button" in page_html) == has_repository, page
-        if _source(page).suffix == ".ipynb" and has_repository:
+        if source_of(page).suffix == ".ipynb" and has_repository:
             assert "launch-buttons" in page_html, page
         if not has_repository:
             assert "launch-buttons" not in page_html, page

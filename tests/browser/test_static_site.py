@@ -13,9 +13,10 @@ Chromium (/usr/bin/chromium) through Playwright.  For each page:
   the book's own ``_static/``, rendered all of it without errors;
 * if the page embeds ipywidgets state, the widgets were rendered.
 
-Everything lives in this one module on purpose: a ``conftest.py`` in this
+The checks live in this one module on purpose: a ``conftest.py`` in this
 folder would replace ``tests/conftest.py`` in ``sys.modules`` (both are
-imported as ``conftest``), and the unit tests import helpers from it.
+imported as ``conftest``), and the unit tests import helpers from it.  The
+``browser`` fixture, shared with the live tests, is in ``tests/conftest.py``.
 
 Set GEOMECH_SCREENSHOT_DIR=/some/dir to save a full-page PNG of every page.
 Set GEOMECH_HTML_DIR=/some/site to check another built site instead.
@@ -35,12 +36,11 @@ from urllib.parse import urlsplit
 
 import pytest
 from playwright.sync_api import TimeoutError as PlaywrightTimeoutError
-from playwright.sync_api import sync_playwright
 
 ROOT = Path(__file__).resolve().parents[2]
 # GEOMECH_HTML_DIR points the check at another built site (used to test the check).
 HTML_DIR = Path(os.environ.get("GEOMECH_HTML_DIR", ROOT / "_build" / "html")).resolve()
-from chromium import LOCAL_HOSTS, LOCAL_SCHEMES, launch  # noqa: E402  (tests/chromium.py)
+from chromium import LOCAL_HOSTS, LOCAL_SCHEMES  # noqa: E402  (tests/chromium.py; the browser fixture: tests/conftest.py)
 TIMEOUT_MS = 120_000  # navigation and other Playwright calls (the largest pages, ~2.5 MB of
 #                       embedded figures and animations, took > 30 s on a loaded 2-core CI run)
 WAIT_MS = 15_000  # MathJax start-up, widget rendering
@@ -119,16 +119,6 @@ def server() -> str:
         httpd.shutdown()
         httpd.server_close()
         thread.join(timeout=10)
-
-
-@pytest.fixture(scope="module")
-def browser():
-    with sync_playwright() as pw:
-        browser = launch(pw)
-        try:
-            yield browser
-        finally:
-            browser.close()
 
 
 class _Recorder:

@@ -42,7 +42,6 @@ from urllib.parse import quote, urlsplit
 
 import pytest
 from playwright.sync_api import Error as PlaywrightError
-from playwright.sync_api import sync_playwright
 
 from _lab import ROOT, LabServer, clear_notebook, prepare_copy, toc_notebooks
 
@@ -56,7 +55,7 @@ WITHOUT_WIDGETS = {
     "book/computational_notes.ipynb": "benchmark tables generated from book/_generated/benchmarks.json",
 }
 
-from chromium import LOCAL_HOSTS, LOCAL_SCHEMES, launch  # noqa: E402  (tests/chromium.py)
+from chromium import LOCAL_HOSTS, LOCAL_SCHEMES  # noqa: E402  (tests/chromium.py; the browser fixture: tests/conftest.py)
 
 TIMEOUT_MS = 30_000  # Playwright calls (navigation, locators)
 KERNEL_READY_S = 90  # page load + kernel start
@@ -220,16 +219,6 @@ def lab(tmp_path_factory):
         yield server
     finally:
         server.stop()
-
-
-@pytest.fixture(scope="module")
-def browser():
-    with sync_playwright() as pw:
-        browser = launch(pw)
-        try:
-            yield browser
-        finally:
-            browser.close()
 
 
 # -- the check ----------------------------------------------------------------------------
