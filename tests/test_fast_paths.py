@@ -178,9 +178,24 @@ def restore_threads():
     se2._threads["n"] = old
 
 
+@pytest.fixture
+def restore_compiled():
+    from geomech import se2
+
+    old = se2._compiled["on"]
+    yield
+    se2._compiled["on"] = old
+
+
+@pytest.mark.parametrize("compiled", [True, False], ids=["compiled", "numpy"])
 @pytest.mark.parametrize("n", [_PARALLEL_MIN, _PARALLEL_MIN + 12_345, 3 * _PARALLEL_BLOCK * 4 + 1])
-def test_threaded_batches_equal_single_threaded_bitwise(n, restore_threads):
+def test_threaded_batches_equal_single_threaded_bitwise(n, compiled, restore_threads, restore_compiled):
     """Large batches split over threads give exactly the single-threaded result, whatever the count."""
+    from geomech import se2
+
+    if compiled and se2._compiled_module is None:
+        pytest.skip("geomech._kernels not built (no C compiler at install time)")
+    se2.set_compiled_kernels(compiled)
     rng = np.random.default_rng(n)
     xi = _twists(rng, n)
     g, h = SE2.exp(xi), SE2.exp(rng.normal(size=(n, 3)))
@@ -244,3 +259,135 @@ def test_threads_work_in_a_forked_child(restore_threads):
 
 def _exp_params(xi):
     return (SE2.exp(xi) @ SE2.exp(xi)).parameters
+
+
+# ---------------------------------------------------------------------- the compiled kernel
+def _numpy_rounds_complex_products_with_fma() -> bool:
+    """numpy's SIMD complex product fuses its multiply-adds where the CPU has AVX2 and FMA3."""
+    from numpy._core._multiarray_umath import __cpu_features__ as features
+
+    return bool(features.get("FMA3") and features.get("AVX2"))
+
+
+def test_the_compiled_kernel_is_built_where_ci_runs():
+    """`make setup` builds geomech._kernels (gcc is on every machine CI runs on)."""
+    import os
+
+    from geomech import compiled_kernels, se2
+
+    if not os.environ.get("CI"):
+        pytest.skip("only CI requires the compiled kernel; elsewhere the numpy path is a valid install")
+    assert se2._compiled_module is not None, "geomech._kernels was not built: is a C compiler installed?"
+    assert compiled_kernels()
+
+
+@pytest.mark.parametrize("n", [1, 7, _BLOCK + 11, _PARALLEL_MIN + 5])
+def test_compiled_kernels_equal_the_numpy_path(n, restore_compiled, restore_threads):
+    """exp and log to the bit (the same operations in the same order); compose too where both fuse."""
+    from geomech import se2, set_compiled_kernels
+
+    if se2._compiled_module is None:
+        pytest.skip("geomech._kernels not built (no C compiler at install time)")
+    rng = np.random.default_rng(40 + n)
+    xi = _twists(rng, max(n, 8))[:n].reshape(n, 1, 3)  # a 2-D batch, with w = 0, +-pi, tiny w
+    g, h = SE2.exp(xi), SE2.exp(rng.normal(size=(n, 1, 3)) * 4.0)
+    gp = g.parameters.copy()
+    gp[:2, 0] = [[-1.0, 0.0, 1.0, 2.0], [-1.0, -0.0, 1.0, 2.0]][:n]  # theta = pi; atan2 gives -pi
+    g = SE2(gp)
+    results = {}
+    for on in (True, False):
+        set_compiled_kernels(on)
+        for threads in (1, 2):
+            set_num_threads(threads)
+            results[on, threads] = (SE2.exp(xi).parameters, g.log(), g.adjoint(), (g @ h).parameters)
+    for a, b in zip(results[True, 1], results[True, 2]):
+        np.testing.assert_array_equal(a, b)
+    (exp_c, log_c, adj_c, compiled), (exp_n, log_n, adj_n, numpy_path) = results[True, 1], results[False, 1]
+    np.testing.assert_array_equal(exp_c, exp_n)
+    np.testing.assert_array_equal(log_c, log_n)
+    np.testing.assert_array_equal(adj_c, adj_n)
+    assert adj_c.shape == (n, 1, 3, 3) and adj_c.flags.c_contiguous
+    assert exp_c.shape == compiled.shape == (n, 1, 4) and log_c.shape == (n, 1, 3)
+    if se2._compiled_module.FMA and _numpy_rounds_complex_products_with_fma():
+        np.testing.assert_array_equal(compiled, numpy_path)
+    else:  # one rounding more or less per product
+        np.testing.assert_allclose(compiled, numpy_path, rtol=0, atol=4 * np.finfo(float).eps * 10)
+
+
+def test_compiled_kernel_rejects_bad_buffers():
+    from geomech import se2
+
+    if se2._compiled_module is None:
+        pytest.skip("geomech._kernels not built (no C compiler at install time)")
+    compose = se2._compiled_module.compose
+    p, out = np.zeros((5, 4)), np.empty((5, 4))
+    with pytest.raises(TypeError, match="argument 'p1' must be a C-contiguous float64"):
+        compose(np.zeros((4, 5)).T, p, out)
+    with pytest.raises(TypeError, match="argument 'p2' must hold float64"):
+        compose(p, p.astype(np.float32), out)
+    with pytest.raises(TypeError, match="argument 'out' must be a C-contiguous, writable"):
+        ro = np.empty((5, 4))
+        ro.flags.writeable = False
+        compose(p, p, ro)
+    with pytest.raises(ValueError, match="compose: arguments 'p1' 4 n, 'p2' 4 n and 'out' 4 n must hold that many "
+                                         "float64 values for one n; got 20, 20 and 16 values"):
+        compose(p, p, np.empty((4, 4)))
+    with pytest.raises(ValueError, match="got 6, 6 and 6"):
+        compose(np.zeros(6), np.zeros(6), np.empty(6))
+    with pytest.raises(ValueError, match="compose: argument 'out' must not overlap the inputs"):
+        compose(p, out, out)
+    exp_rows, log_rows = se2._compiled_module.exp_rows, se2._compiled_module.log_rows
+    xi, t = np.zeros((5, 3)), np.zeros(5)
+    with pytest.raises(ValueError, match="exp_rows: arguments 'xi' 3 n, 't' 1 n and 'out' 4 n must hold that many "
+                                         "float64 values for one n; got 15, 4 and 20 values"):
+        exp_rows(xi, t[:4], out, 1e-4)
+    with pytest.raises(TypeError, match="exp_rows: argument 'xi' must be a C-contiguous float64 array"):
+        exp_rows(np.zeros((3, 5)).T, t, out, 1e-4)
+    with pytest.raises(TypeError):  # the threshold must be a number
+        exp_rows(xi, t, out, "small")
+    with pytest.raises(ValueError, match="log_rows: argument 'out' must not overlap the inputs"):
+        log_rows(p, t, p.reshape(-1)[:15], 1e-4)
+    with pytest.raises(ValueError, match="log_rows: arguments 'p' 4 n, 'a' 1 n and 'out' 3 n must hold"):
+        log_rows(p, t, np.empty((4, 3)), 1e-4)
+    adjoint_rows = se2._compiled_module.adjoint_rows
+    with pytest.raises(ValueError, match="adjoint_rows: arguments 'p' 4 n and 'out' 9 n must hold that many float64 "
+                                         "values for one n; got 20 and 36 values"):
+        adjoint_rows(p, np.empty((4, 3, 3)))
+    with pytest.raises(TypeError, match="adjoint_rows: argument 'out' must be a C-contiguous, writable float64"):
+        adjoint_rows(p, np.empty((5, 3, 3), order="F"))
+
+
+def test_set_compiled_kernels_switches_and_validates(restore_compiled):
+    from geomech import compiled_kernels, se2, set_compiled_kernels
+
+    with pytest.raises(ValueError, match="set_compiled_kernels: argument 'on' must be True or False"):
+        set_compiled_kernels(1)
+    assert set_compiled_kernels(False) in (True, False)
+    assert compiled_kernels() is False
+    g = SE2.from_xy_theta([[1.0, 2.0, 0.3], [0.0, -1.0, 2.0]])
+    assert (g @ g.inverse()).allclose(SE2.identity(batch_shape=(2,)))
+    if se2._compiled_module is None:
+        with pytest.raises(RuntimeError, match="compiled kernels were not built"):
+            set_compiled_kernels(True)
+    else:
+        assert set_compiled_kernels(True) is False
+        assert compiled_kernels() is True
+
+
+@pytest.mark.parametrize("env, expected", [("0", "False"), ("1", None), ("yes", "GEOMECH_COMPILED must be 0 or 1")])
+def test_compiled_environment_variable(env, expected):
+    import os
+    import subprocess
+    import sys
+
+    from geomech import se2
+
+    code = "import geomech; print(geomech.compiled_kernels())"
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         env={**os.environ, "GEOMECH_COMPILED": env})
+    if expected is None:  # "1": the kernel where it was built
+        assert run.stdout.strip() == str(se2._compiled_module is not None), run.stderr
+    elif expected.startswith("GEOMECH"):
+        assert run.returncode != 0 and expected in run.stderr
+    else:
+        assert run.stdout.strip() == expected, run.stderr

@@ -24,7 +24,7 @@ from .lifted import (
     g_dot_from_spatial,
     spatial_velocity,
 )
-from .se2 import SE2, ad, bracket, get_num_threads, hat, set_num_threads, vee
+from .se2 import SE2, ad, bracket, compiled_kernels, get_num_threads, hat, set_compiled_kernels, set_num_threads, vee
 from .gaits import EllipseGait, FourierGait, FunctionGait, Gait, paper_gait
 from .snake import KinematicSnake, Trajectory
 from . import gaits, lie_integrators, snake
@@ -40,6 +40,8 @@ __all__ = [
     "ad",
     "set_num_threads",
     "get_num_threads",
+    "compiled_kernels",
+    "set_compiled_kernels",
     "TgLh",
     "TgRh",
     "TeLg",

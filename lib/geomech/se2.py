@@ -29,7 +29,8 @@ import numpy as np
 
 from ._validate import as_array, broadcast_batch
 
-__all__ = ["SE2", "hat", "vee", "bracket", "ad", "set_num_threads", "get_num_threads"]
+__all__ = ["SE2", "hat", "vee", "bracket", "ad", "set_num_threads", "get_num_threads",
+           "compiled_kernels", "set_compiled_kernels"]
 
 #: Tolerance used by :meth:`SE2.from_matrix` and the constructor to decide whether a matrix
 #: (or a ``(cos, sin)`` pair) is a rigid motion.
@@ -117,8 +118,10 @@ def _default_threads() -> int:
 def set_num_threads(n: int | None) -> int:
     """Set how many threads the batched operations of large batches use; returns the old value.
 
-    Compositions (``g @ h``) and adjoints of batches of at least 131072 elements are split
-    over this many threads (``exp`` and ``log`` gain nothing from threads and stay on one).
+    Compositions (``g @ h``), adjoints, and (with the compiled kernels,
+    :func:`compiled_kernels`) ``exp`` and ``log`` of batches of at least 131072 elements are
+    split over this many threads (numpy's ``exp`` and ``log`` gain nothing from threads and
+    stay on one).
     The default is the environment variable ``GEOMECH_NUM_THREADS`` or, without it, the
     number of CPUs this process may run on; ``None`` restores the default.
     Results are identical for every value.
@@ -147,10 +150,10 @@ def _for_blocks(n: int, body, quiet: bool = False, threaded: bool = True) -> Non
     """Call ``body(sl)`` for the block slices covering ``range(n)``, on several threads for large ``n``.
 
     ``quiet`` silences numpy's divide/invalid warnings (``np.errstate`` is per thread).
-    ``threaded=False`` keeps the work on the calling thread: ``exp`` and ``log`` make about
-    twenty short ufunc calls per block, and the GIL hand-overs between them cost what a
-    second core saves (tests/benchmarks measure both ways); ``@`` and ``adjoint`` make
-    three to six and gain.
+    ``threaded=False`` keeps the work on the calling thread: numpy's ``exp`` and ``log``
+    make about twenty short ufunc calls per block, and the GIL hand-overs between them cost
+    what a second core saves (tests/benchmarks measure both ways); ``@``, ``adjoint`` and
+    the compiled ``exp`` and ``log`` make three to six calls and gain.
     """
 
     def run(lo: int, hi: int, size: int = _PARALLEL_BLOCK) -> None:
@@ -176,6 +179,70 @@ def _for_blocks(n: int, body, quiet: bool = False, threaded: bool = True) -> Non
     run(0, min(per, n))
     for f in futures:
         f.result()
+
+
+# The compiled kernels (geomech/_kernels.c, built by `pip install` where a C compiler is
+# found): compose in one pass over the data instead of three numpy ufunc passes (at
+# N = 10^6 the difference between the memory-traffic floor and 1.6 times it), and exp and
+# log in one pass after numpy's tangents instead of about twenty ufunc passes, and the
+# adjoint matrices row by row (tests/benchmarks). They round as the numpy path does, operation for operation
+# (tests/test_fast_paths.py checks both paths against each other).
+try:
+    from . import _kernels as _compiled_module
+except ImportError:  # no compiler at install time: the numpy path
+    _compiled_module = None
+
+
+def _compiled_default() -> bool:
+    env = os.environ.get("GEOMECH_COMPILED")
+    if env not in (None, "", "0", "1"):
+        raise ValueError(f"GEOMECH_COMPILED must be 0 or 1, got {env!r}")
+    return _compiled_module is not None and env != "0"
+
+
+_compiled = {"on": _compiled_default()}
+
+
+def compiled_kernels() -> bool:
+    """Whether batched ``SE2.exp``, ``log``, ``@`` and ``adjoint`` run compiled kernels (``True``) or numpy (``False``).
+
+    The kernels are built by ``pip install`` where a C compiler is available; the environment
+    variable ``GEOMECH_COMPILED=0`` (read at import) or :func:`set_compiled_kernels` turns
+    them off. Both paths give the same results: ``exp``, ``log`` and ``adjoint`` to the last bit,
+    ``@`` to the last bit where the CPU has FMA (as numpy's complex products use it there)
+    and within an ulp elsewhere.
+
+    Example:
+        >>> isinstance(compiled_kernels(), bool)
+        True
+    """
+    return _compiled["on"]
+
+
+def set_compiled_kernels(on: bool) -> bool:
+    """Use the compiled kernels (``True``) or the numpy path (``False``); returns the old setting.
+
+    Args:
+        on: ``True`` or ``False``.
+
+    Raises:
+        RuntimeError: ``on`` is ``True`` but the kernels were not built (no C compiler when
+            geomech was installed).
+
+    Example:
+        >>> old = set_compiled_kernels(False)
+        >>> compiled_kernels()
+        False
+        >>> _ = set_compiled_kernels(old)
+    """
+    if not isinstance(on, (bool, np.bool_)):
+        raise ValueError(f"set_compiled_kernels: argument 'on' must be True or False, got {on!r}")
+    if on and _compiled_module is None:
+        raise RuntimeError("set_compiled_kernels: geomech's compiled kernels were not built (no C compiler "
+                           "when geomech was installed); reinstall with one, e.g. `pip install -e lib`")
+    old = _compiled["on"]
+    _compiled["on"] = bool(on)
+    return old
 
 
 def _exp_block(xi: np.ndarray, out: np.ndarray) -> None:
@@ -253,6 +320,32 @@ def _log_block(p: np.ndarray, out: np.ndarray) -> None:
     np.multiply(b, x, out=tmp)
     np.multiply(a, y, out=out[:, 1])
     out[:, 1] -= tmp
+
+
+def _exp_block_compiled(xi: np.ndarray, out: np.ndarray) -> None:
+    """:func:`_exp_block` with its last sixteen ufunc passes fused into one compiled pass.
+
+    numpy evaluates ``t = tan(w/2)``; ``_kernels.exp_rows`` does the rest, operation for
+    operation as :func:`_exp_block` (so the two agree to the bit) and without the GIL, so
+    that large batches gain from threads.
+    """
+    t = np.multiply(xi[:, 2], 0.5)
+    np.tan(t, out=t)
+    _compiled_module.exp_rows(xi, t, out, _SMALL_ANGLE)
+
+
+def _log_block_compiled(p: np.ndarray, out: np.ndarray) -> None:
+    """:func:`_log_block` with its products and series fused into one compiled pass.
+
+    numpy evaluates ``theta = atan2(s, c)`` (moved into ``(-pi, pi]``) and ``tan(theta/2)``;
+    ``_kernels.log_rows`` does the rest, operation for operation as :func:`_log_block`.
+    """
+    theta = out[:, 2]
+    np.arctan2(p[:, 1], p[:, 0], out=theta)
+    theta[theta == -np.pi] = np.pi  # (-pi, pi]
+    a = np.multiply(theta, 0.5)
+    np.tan(a, out=a)
+    _compiled_module.log_rows(p, a, out, _SMALL_ANGLE)
 
 
 def _compose_kernel(p1: np.ndarray, p2: np.ndarray, out: np.ndarray) -> None:
@@ -461,7 +554,10 @@ class SE2:
             return cls._wrap(_exp_single(*xi.tolist()))
         flat = _contiguous_rows(xi, 3)
         p = np.empty((flat.shape[0], 4))
-        _for_blocks(flat.shape[0], lambda sl: _exp_block(flat[sl], p[sl]), quiet=True, threaded=False)
+        if _compiled["on"]:
+            _for_blocks(flat.shape[0], lambda sl: _exp_block_compiled(flat[sl], p[sl]))
+        else:
+            _for_blocks(flat.shape[0], lambda sl: _exp_block(flat[sl], p[sl]), quiet=True, threaded=False)
         return cls._wrap(p.reshape(xi.shape[:-1] + (4,)))
 
     @classmethod
@@ -558,7 +654,8 @@ class SE2:
             if p1.shape == p2.shape:
                 f1, f2 = _contiguous_rows(p1, 4), _contiguous_rows(p2, 4)
                 out = np.empty(f1.shape)
-                _for_blocks(f1.shape[0], lambda sl: _compose_kernel(f1[sl], f2[sl], out[sl]))
+                kernel = _compiled_module.compose if _compiled["on"] else _compose_kernel
+                _for_blocks(f1.shape[0], lambda sl: kernel(f1[sl], f2[sl], out[sl]))
                 return SE2._wrap(out.reshape(p1.shape))
             batch = broadcast_batch({"g": self.batch_shape, "h": other.batch_shape}, where="SE2 @ SE2")
             out = np.empty(batch + (4,))
@@ -606,7 +703,10 @@ class SE2:
         """
         flat = _contiguous_rows(self._p, 4)
         out = np.empty((flat.shape[0], 3))
-        _for_blocks(flat.shape[0], lambda sl: _log_block(flat[sl], out[sl]), quiet=True, threaded=False)
+        if _compiled["on"]:
+            _for_blocks(flat.shape[0], lambda sl: _log_block_compiled(flat[sl], out[sl]))
+        else:
+            _for_blocks(flat.shape[0], lambda sl: _log_block(flat[sl], out[sl]), quiet=True, threaded=False)
         return out.reshape(self.batch_shape + (3,))
 
     def adjoint(self) -> np.ndarray:
@@ -622,12 +722,17 @@ class SE2:
             g @ SE2.exp(xi) == SE2.exp(g.adjoint() @ xi) @ g
             (g @ h).adjoint() == g.adjoint() @ h.adjoint()
 
-        For a batch, the matrices are stored component by component (each of the nine
-        entries contiguous over the batch, which is fastest to write), so the returned array
-        is a ``(..., 3, 3)`` view that is not C-contiguous; ``np.ascontiguousarray`` makes
-        one that is.
+        For a batch, the compiled kernel (:func:`compiled_kernels`) writes a C-contiguous
+        array. The numpy path stores the matrices component by component (each of the nine
+        entries contiguous over the batch, which is fastest to write with ufuncs) and returns
+        a ``(..., 3, 3)`` view that is not C-contiguous; ``np.ascontiguousarray`` makes one
+        that is. The values are the same.
         """
         flat = _contiguous_rows(self._p, 4)
+        if _compiled["on"]:
+            m = np.empty((flat.shape[0], 3, 3))
+            _for_blocks(flat.shape[0], lambda sl: _compiled_module.adjoint_rows(flat[sl], m[sl]))
+            return m.reshape(self.batch_shape + (3, 3))
         m = np.empty((3, 3, flat.shape[0]))
         _for_blocks(flat.shape[0], lambda sl: _adjoint_block(flat[sl], m[:, :, sl]))
         m[2, :2] = 0.0

@@ -28,6 +28,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+import geomech
 from geomech import SE2, hat
 
 __all__ = ["Contender", "load_peers", "batched_contenders", "single_contenders"]
@@ -106,6 +107,22 @@ def _one_thread(fn):
     return call
 
 
+NUMPY_PATH = "geomech (numpy path)"
+
+
+def _numpy_path(fn):
+    """``fn`` with geomech's compiled kernel off (``geomech.set_compiled_kernels(False)``)."""
+
+    def call():
+        old = geomech.set_compiled_kernels(False)
+        try:
+            return fn()
+        finally:
+            geomech.set_compiled_kernels(old)
+
+    return call
+
+
 def batched_contenders(op: str, xi: np.ndarray, g: SE2, h: SE2, peers: dict, small: dict) -> dict:
     """Contenders of one batched operation ``op`` in {"exp", "log", "compose", "adjoint"}.
 
@@ -126,6 +143,9 @@ def batched_contenders(op: str, xi: np.ndarray, g: SE2, h: SE2, peers: dict, sma
         out["geomech"] = Contender(lambda: g.adjoint(), N, lambda: g.adjoint())
     # the same call on one thread (geomech splits batches of >= 131072 elements over threads)
     out["geomech (1 thread)"] = Contender(_one_thread(out["geomech"].fn), N, out["geomech"].result)
+    # the same call with geomech's compiled kernels off shows what they buy
+    if geomech.compiled_kernels():
+        out[NUMPY_PATH] = Contender(_numpy_path(out["geomech"].fn), N, out["geomech"].result)
 
     # ---- jaxlie, jit, float64
     jl = peers.get("jaxlie")

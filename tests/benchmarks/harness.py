@@ -5,6 +5,12 @@ Method (also written into the report):
 * Contenders of one comparison are **interleaved**: each repeat runs every contender once,
   in an order rotated from repeat to repeat, so a burst of load from other jobs on the
   shared machine hits all of them alike.
+* Each contender is timed **warm**: in every repeat it first runs untimed for at least
+  ``settle`` seconds (0.15 s by default, at least one call), right before its timed calls.
+  Without it a contender is timed in the wake of the one before: jax's runtime threads go
+  on spinning for tens of milliseconds after a call, and a core left idle by a one-thread
+  peer runs its first milliseconds of work slower (measured: a single 10^6-element
+  ``g @ h`` took 7-11 ms right after jaxlie or an idle pause, 4 ms once warm).
 * Each figure is the **median** over the repeats.
 * Every repeat records the wall-clock time (``time.perf_counter``) and the CPU time: that of
   the calling thread (``time.thread_time``) for single-threaded contenders, that of the whole
@@ -66,8 +72,16 @@ def _run_once(fn, loops: int, clock) -> tuple[float, float]:
     return (c1 - c0) / loops, (w1 - w0) / loops
 
 
+def _settle(fn, seconds: float) -> None:
+    """Call ``fn`` untimed until ``seconds`` have passed (at least once)."""
+    t0 = time.perf_counter()
+    fn()
+    while time.perf_counter() - t0 < seconds:
+        fn()
+
+
 def interleaved(contenders: dict, repeats: int = 7, loops: dict | None = None, warmup: int = 1,
-                threaded=()) -> dict:
+                threaded=(), settle: float = 0.15) -> dict:
     """Time several zero-argument callables, interleaved, and return ``name -> Sample``.
 
     Args:
@@ -75,6 +89,8 @@ def interleaved(contenders: dict, repeats: int = 7, loops: dict | None = None, w
         repeats: number of rounds; each round runs every contender (``loops[name]`` calls).
         loops: calls per round for each contender (default 1), for work too short to time.
         warmup: untimed calls of each contender first (jit compilation, caches, page faults).
+        settle: seconds each contender runs untimed (at least one call) right before its
+            timed calls in every repeat, so that it is timed warm (see the module docstring).
         threaded: names whose CPU time is the whole process's (work on other threads);
             the others are timed with the calling thread's CPU clock.
     """
@@ -89,6 +105,7 @@ def interleaved(contenders: dict, repeats: int = 7, loops: dict | None = None, w
         order = names[r % len(names):] + names[: r % len(names)]
         for name in order:
             clock = time.process_time if name in threaded else time.thread_time
+            _settle(contenders[name], settle)
             c, w = _run_once(contenders[name], loops.get(name, 1), clock)
             cpu[name].append(c)
             wall[name].append(w)
@@ -172,6 +189,14 @@ def _git_commit() -> str | None:
         return None
 
 
+def _compiled_kernels() -> dict:
+    import geomech
+    from geomech import se2
+
+    return {"in_use": geomech.compiled_kernels(),
+            "fma": bool(se2._compiled_module.FMA) if se2._compiled_module is not None else None}
+
+
 def machine_info() -> dict:
     """CPU, cores, memory, Python, numpy and its BLAS, peer versions, date, load."""
     mem = None
@@ -206,6 +231,7 @@ def machine_info() -> dict:
             m: _version(m)
             for m in ("geomech", "jax", "jaxlib", "jaxlie", "spatialmath-python", "geomstats", "matplotlib", "ipywidgets")
         },
+        "geomech_compiled_kernels": _compiled_kernels(),
         "git_commit": _git_commit(),
         "date": _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
         "load_average_start": load_average(),
