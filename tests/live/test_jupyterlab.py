@@ -587,7 +587,9 @@ def test_check_catches_broken_widget_and_failing_cell(lab: LabServer, browser) -
                     "print('before')", "raise RuntimeError('selftest: this cell fails')",
                     "print('never run')")
 
-    widget = LiveNotebook(lab, browser, "_selftest/broken_widget.ipynb", redraw_s=8).run()
+    # 20 s for a working slider to redraw: a machine loaded by the rest of the suite has
+    # taken more than 8 s; each of the broken sliders waits that long, once.
+    widget = LiveNotebook(lab, browser, "_selftest/broken_widget.ipynb", redraw_s=20).run()
     report = "\n".join(widget.problems)
     assert len(widget.widgets) == 1, report
     assert "'b' from 0.50 to" in report and "did not change the figure" in report, report
