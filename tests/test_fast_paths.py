@@ -14,7 +14,7 @@ import itertools
 import numpy as np
 import pytest
 
-from geomech import SE2, KinematicSnake, get_num_threads, set_num_threads
+from geomech import SE2, KinematicSnake, get_num_threads, se2, set_num_threads
 from geomech.se2 import _BLOCK, _PARALLEL_BLOCK, _PARALLEL_MIN, _half_cot_half, _sinc_and_cosc
 from geomech.snake import _adj3, _det3
 
@@ -168,11 +168,13 @@ def test_crossing_through_an_exact_zero_of_D_is_found():
     np.testing.assert_allclose(np.sort(tr.singular_crossings), expected, atol=1e-12)
 
 
+_NO_KERNELS = "geomech._kernels not built (no C compiler at install time)"
+needs_kernels = pytest.mark.skipif(se2._compiled_module is None, reason=_NO_KERNELS)
+
+
 # ---------------------------------------------------------------------- threads
 @pytest.fixture
 def restore_threads():
-    from geomech import se2
-
     old = se2._threads["n"]
     yield
     se2._threads["n"] = old
@@ -180,8 +182,6 @@ def restore_threads():
 
 @pytest.fixture
 def restore_compiled():
-    from geomech import se2
-
     old = se2._compiled["on"]
     yield
     se2._compiled["on"] = old
@@ -191,10 +191,8 @@ def restore_compiled():
 @pytest.mark.parametrize("n", [_PARALLEL_MIN, _PARALLEL_MIN + 12_345, 3 * _PARALLEL_BLOCK * 4 + 1])
 def test_threaded_batches_equal_single_threaded_bitwise(n, compiled, restore_threads, restore_compiled):
     """Large batches split over threads give exactly the single-threaded result, whatever the count."""
-    from geomech import se2
-
     if compiled and se2._compiled_module is None:
-        pytest.skip("geomech._kernels not built (no C compiler at install time)")
+        pytest.skip(_NO_KERNELS)
     se2.set_compiled_kernels(compiled)
     rng = np.random.default_rng(n)
     xi = _twists(rng, n)
@@ -273,7 +271,7 @@ def test_the_compiled_kernel_is_built_where_ci_runs():
     """`make setup` builds geomech._kernels (gcc is on every machine CI runs on)."""
     import os
 
-    from geomech import compiled_kernels, se2
+    from geomech import compiled_kernels
 
     if not os.environ.get("CI"):
         pytest.skip("only CI requires the compiled kernel; elsewhere the numpy path is a valid install")
@@ -281,13 +279,12 @@ def test_the_compiled_kernel_is_built_where_ci_runs():
     assert compiled_kernels()
 
 
+@needs_kernels
 @pytest.mark.parametrize("n", [1, 7, _BLOCK + 11, _PARALLEL_MIN + 5])
 def test_compiled_kernels_equal_the_numpy_path(n, restore_compiled, restore_threads):
     """exp and log to the bit (the same operations in the same order); compose too where both fuse."""
-    from geomech import se2, set_compiled_kernels
+    from geomech import set_compiled_kernels
 
-    if se2._compiled_module is None:
-        pytest.skip("geomech._kernels not built (no C compiler at install time)")
     rng = np.random.default_rng(40 + n)
     xi = _twists(rng, max(n, 8))[:n].reshape(n, 1, 3)  # a 2-D batch, with w = 0, +-pi, tiny w
     g, h = SE2.exp(xi), SE2.exp(rng.normal(size=(n, 1, 3)) * 4.0)
@@ -314,11 +311,8 @@ def test_compiled_kernels_equal_the_numpy_path(n, restore_compiled, restore_thre
         np.testing.assert_allclose(compiled, numpy_path, rtol=0, atol=4 * np.finfo(float).eps * 10)
 
 
+@needs_kernels
 def test_compiled_kernel_rejects_bad_buffers():
-    from geomech import se2
-
-    if se2._compiled_module is None:
-        pytest.skip("geomech._kernels not built (no C compiler at install time)")
     compose = se2._compiled_module.compose
     p, out = np.zeros((5, 4)), np.empty((5, 4))
     with pytest.raises(TypeError, match="argument 'p1' must be a C-contiguous float64"):
@@ -358,7 +352,7 @@ def test_compiled_kernel_rejects_bad_buffers():
 
 
 def test_set_compiled_kernels_switches_and_validates(restore_compiled):
-    from geomech import compiled_kernels, se2, set_compiled_kernels
+    from geomech import compiled_kernels, set_compiled_kernels
 
     with pytest.raises(ValueError, match="set_compiled_kernels: argument 'on' must be True or False"):
         set_compiled_kernels(1)
@@ -379,8 +373,6 @@ def test_compiled_environment_variable(env, expected):
     import os
     import subprocess
     import sys
-
-    from geomech import se2
 
     code = "import geomech; print(geomech.compiled_kernels())"
     run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,

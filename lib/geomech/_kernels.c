@@ -19,9 +19,9 @@
  * plain products elsewhere, so both paths agree to the last bit on such machines and to an
  * ulp on others (tests/test_fast_paths.py).
  *
- * The arguments are C-contiguous float64 buffers of one length 4n (numpy arrays); out must
- * not overlap the inputs. The loop runs without the GIL, so geomech's thread pool
- * (se2._for_blocks) can run several blocks at once.
+ * The arguments are C-contiguous float64 buffers (numpy arrays) of the sizes each kernel
+ * names for one n; out must not overlap the inputs. The loops run without the GIL, so
+ * geomech's thread pool (se2._for_blocks) can run several blocks at once.
  */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
@@ -87,6 +87,13 @@ get_doubles(PyObject *obj, Py_buffer *view, int writable, const char *fname, con
     return 0;
 }
 
+static void
+release(Py_buffer v[], int count)
+{
+    for (int j = 0; j < count; j++)
+        PyBuffer_Release(&v[j]);
+}
+
 /* The buffers of a kernel call: count - 1 inputs and a writable output (the last), of sizes
  * k[j] n float64 values for one n; the output must not overlap an input. Returns n, or -1
  * with an exception set (the buffers then released). */
@@ -96,8 +103,7 @@ get_buffers(PyObject *const o[], int count, const char *fname, const char *const
 {
     for (int j = 0; j < count; j++) {
         if (get_doubles(o[j], &v[j], j == count - 1, fname, names[j]) < 0) {
-            for (int m = 0; m < j; m++)
-                PyBuffer_Release(&v[m]);
+            release(v, j);
             return -1;
         }
     }
@@ -124,16 +130,21 @@ get_buffers(PyObject *const o[], int count, const char *fname, const char *const
         PyErr_Format(PyExc_ValueError, "%s: argument '%s' must not overlap the inputs", fname, names[count - 1]);
     else
         return n;
-    for (int j = 0; j < count; j++)
-        PyBuffer_Release(&v[j]);
+    release(v, count);
     return -1;
 }
 
-static void
-release(Py_buffer v[], int count)
+/* Parse a kernel call's arguments with the PyArg_ParseTuple format fmt ("OO", "OOO" or
+ * "OOOd", then ":name"): count buffers as get_buffers takes them, and the threshold *small
+ * where fmt has a "d". Returns n, or -1 with an exception set. */
+static Py_ssize_t
+parse_kernel_args(PyObject *args, const char *fmt, int count, const char *const names[], const Py_ssize_t k[],
+                  Py_buffer v[], double *small)
 {
-    for (int j = 0; j < count; j++)
-        PyBuffer_Release(&v[j]);
+    PyObject *o[3] = {NULL, NULL, NULL};
+    if (!PyArg_ParseTuple(args, fmt, &o[0], &o[1], &o[2], small))
+        return -1;
+    return get_buffers(o, count, strchr(fmt, ':') + 1, names, k, v);
 }
 
 static PyObject *
@@ -141,11 +152,8 @@ compose(PyObject *Py_UNUSED(self), PyObject *args)
 {
     static const char *const names[3] = {"p1", "p2", "out"};
     static const Py_ssize_t k[3] = {4, 4, 4};
-    PyObject *o[3];
     Py_buffer v[3];
-    if (!PyArg_ParseTuple(args, "OOO:compose", &o[0], &o[1], &o[2]))
-        return NULL;
-    const Py_ssize_t n = get_buffers(o, 3, "compose", names, k, v);
+    const Py_ssize_t n = parse_kernel_args(args, "OOO:compose", 3, names, k, v, NULL);
     if (n < 0)
         return NULL;
     const double *a = v[0].buf, *b = v[1].buf;
@@ -173,12 +181,9 @@ exp_rows(PyObject *Py_UNUSED(self), PyObject *args)
 {
     static const char *const names[3] = {"xi", "t", "out"};
     static const Py_ssize_t k[3] = {3, 1, 4};
-    PyObject *o[3];
     double small;
     Py_buffer v[3];
-    if (!PyArg_ParseTuple(args, "OOOd:exp_rows", &o[0], &o[1], &o[2], &small))
-        return NULL;
-    const Py_ssize_t n = get_buffers(o, 3, "exp_rows", names, k, v);
+    const Py_ssize_t n = parse_kernel_args(args, "OOOd:exp_rows", 3, names, k, v, &small);
     if (n < 0)
         return NULL;
     const double *xi = v[0].buf, *tt = v[1].buf;
@@ -218,12 +223,9 @@ log_rows(PyObject *Py_UNUSED(self), PyObject *args)
 {
     static const char *const names[3] = {"p", "a", "out"};
     static const Py_ssize_t k[3] = {4, 1, 3};
-    PyObject *o[3];
     double small;
     Py_buffer v[3];
-    if (!PyArg_ParseTuple(args, "OOOd:log_rows", &o[0], &o[1], &o[2], &small))
-        return NULL;
-    const Py_ssize_t n = get_buffers(o, 3, "log_rows", names, k, v);
+    const Py_ssize_t n = parse_kernel_args(args, "OOOd:log_rows", 3, names, k, v, &small);
     if (n < 0)
         return NULL;
     const double *p = v[0].buf, *aa = v[1].buf;
@@ -255,11 +257,8 @@ adjoint_rows(PyObject *Py_UNUSED(self), PyObject *args)
 {
     static const char *const names[2] = {"p", "out"};
     static const Py_ssize_t k[2] = {4, 9};
-    PyObject *o[2];
     Py_buffer v[2];
-    if (!PyArg_ParseTuple(args, "OO:adjoint_rows", &o[0], &o[1]))
-        return NULL;
-    const Py_ssize_t n = get_buffers(o, 2, "adjoint_rows", names, k, v);
+    const Py_ssize_t n = parse_kernel_args(args, "OO:adjoint_rows", 2, names, k, v, NULL);
     if (n < 0)
         return NULL;
     const double *p = v[0].buf;

@@ -183,10 +183,10 @@ def _for_blocks(n: int, body, quiet: bool = False, threaded: bool = True) -> Non
 
 # The compiled kernels (geomech/_kernels.c, built by `pip install` where a C compiler is
 # found): compose in one pass over the data instead of three numpy ufunc passes (at
-# N = 10^6 the difference between the memory-traffic floor and 1.6 times it), and exp and
-# log in one pass after numpy's tangents instead of about twenty ufunc passes, and the
-# adjoint matrices row by row (tests/benchmarks). They round as the numpy path does, operation for operation
-# (tests/test_fast_paths.py checks both paths against each other).
+# N = 10^6 the difference between the memory-traffic floor and 1.6 times it), exp and log
+# in one pass after numpy's tangents instead of about twenty ufunc passes, and the adjoint
+# matrices row by row (tests/benchmarks). They round as the numpy path does, operation for
+# operation (tests/test_fast_paths.py checks both paths against each other).
 try:
     from . import _kernels as _compiled_module
 except ImportError:  # no compiler at install time: the numpy path

@@ -94,33 +94,20 @@ def _sm_list(sm, mats):
 
 
 # --------------------------------------------------------------------------- batched
-def _one_thread(fn):
-    from geomech import set_num_threads
+def _with_setting(setter, value, fn):
+    """``fn`` run with a geomech setting changed (``setter(value)`` returns the old value)."""
 
     def call():
-        old = set_num_threads(1)
+        old = setter(value)
         try:
             return fn()
         finally:
-            set_num_threads(old)
+            setter(old)
 
     return call
 
 
 NUMPY_PATH = "geomech (numpy path)"
-
-
-def _numpy_path(fn):
-    """``fn`` with geomech's compiled kernel off (``geomech.set_compiled_kernels(False)``)."""
-
-    def call():
-        old = geomech.set_compiled_kernels(False)
-        try:
-            return fn()
-        finally:
-            geomech.set_compiled_kernels(old)
-
-    return call
 
 
 def batched_contenders(op: str, xi: np.ndarray, g: SE2, h: SE2, peers: dict, small: dict) -> dict:
@@ -142,10 +129,12 @@ def batched_contenders(op: str, xi: np.ndarray, g: SE2, h: SE2, peers: dict, sma
     elif op == "adjoint":
         out["geomech"] = Contender(lambda: g.adjoint(), N, lambda: g.adjoint())
     # the same call on one thread (geomech splits batches of >= 131072 elements over threads)
-    out["geomech (1 thread)"] = Contender(_one_thread(out["geomech"].fn), N, out["geomech"].result)
+    out["geomech (1 thread)"] = Contender(_with_setting(geomech.set_num_threads, 1, out["geomech"].fn), N,
+                                          out["geomech"].result)
     # the same call with geomech's compiled kernels off shows what they buy
     if geomech.compiled_kernels():
-        out[NUMPY_PATH] = Contender(_numpy_path(out["geomech"].fn), N, out["geomech"].result)
+        out[NUMPY_PATH] = Contender(_with_setting(geomech.set_compiled_kernels, False, out["geomech"].fn), N,
+                                    out["geomech"].result)
 
     # ---- jaxlie, jit, float64
     jl = peers.get("jaxlie")
