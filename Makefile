@@ -79,9 +79,9 @@ STORED_CONFIG := _build/_config.stored-outputs.yml
 book-stored: setup
 	mkdir -p _build
 	sed -e 's/^  execute_notebooks: force$$/  execute_notebooks: "off"/' \
-	    -e 's|^    geomech_book: book/_ext$$|    geomech_book: ../book/_ext|' _config.yml > $(STORED_CONFIG)
+	    -e 's|^    book_pages: book/_ext$$|    book_pages: ../book/_ext|' _config.yml > $(STORED_CONFIG)
 	grep -q '^  execute_notebooks: "off"$$' $(STORED_CONFIG)
-	grep -q '^    geomech_book: ../book/_ext$$' $(STORED_CONFIG)
+	grep -q '^    book_pages: ../book/_ext$$' $(STORED_CONFIG)
 	$(VENV)/bin/jupyter-book build . -W -n --keep-going --config $(STORED_CONFIG) $(BOOK_FLAGS)
 
 test: setup book-stored

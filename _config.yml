@@ -49,7 +49,7 @@ bibtex_bibfiles:
 
 # The book's public repository. Binder, JupyterHub, Colab and the repository, issues and
 # edit buttons all need it, so while it is empty the pages show none of them (no links to
-# nowhere). Set it, e.g. url: https://github.com/ORG/REPO, and book/_ext/geomech_book.py
+# nowhere). Set it, e.g. url: https://github.com/ORG/REPO, and book/_ext/book_pages.py
 # turns them on: the launch menu on every notebook page, the repository buttons on all.
 # tests/browser/test_launch_and_downloads.py builds the book with a sample repository and
 # a sample JupyterHub and checks each button's link.
@@ -81,14 +81,14 @@ launch_buttons:
   colab_url: https://colab.research.google.com
   deepnote_url: ""
   # "Live Code": the page's cells run on a Binder kernel of the repository (Thebe, loaded
-  # from unpkg.com on the click; book/_ext/geomech_book.py loads sphinx_thebe only when
+  # from unpkg.com on the click; book/_ext/book_pages.py loads sphinx_thebe only when
   # the repository is set). Offline, `make lab` runs every chapter live instead.
   thebe: true
 
 sphinx:
-  # book/_ext/geomech_book.py: the .ipynb + .md download menu of every page.
+  # book/_ext/book_pages.py: the .ipynb + .md download menu of every page.
   local_extensions:
-    geomech_book: book/_ext
+    book_pages: book/_ext
   extra_extensions:
     - sphinx_proof
     - sphinx_exercise
@@ -98,10 +98,10 @@ sphinx:
     - sphinx.ext.viewcode
   config:
     # The full extension list: Jupyter Book 1.0.4's defaults + bibtex +
-    # extra_extensions above, MINUS sphinx_thebe, which geomech_book loads only
+    # extra_extensions above, MINUS sphinx_thebe, which book_pages loads only
     # when repository.url is set (Thebe needs a Binder of the repository), and
     # which puts its inline `const THEBE_JS_URL = ...` script into every page
-    # twice (a SyntaxError; geomech_book drops the repeat).  This value
+    # twice (a SyntaxError; book_pages drops the repeat).  This value
     # replaces Jupyter Book's list, so keep it in sync with extra_extensions.
     extensions:
       - sphinx_togglebutton
@@ -120,7 +120,7 @@ sphinx:
       - sphinx.ext.autosummary
       - sphinx.ext.napoleon
       - sphinx.ext.viewcode
-      - geomech_book
+      - book_pages
     # API reference (book/api/*.md): Google-style docstrings through napoleon; the type
     # hints stay in the signatures as text (no cross-reference targets for numpy types).
     autodoc_member_order: bysource
@@ -172,7 +172,7 @@ sphinx:
         data-jupyter-widgets-cdn: "no-widget-cdn/"
         crossorigin: anonymous
     bibtex_reference_style: author_year
-    # Markdown that a cell displays (e.g. geomech.errata.comparison) is parsed as MyST, so
+    # Markdown that a cell displays (e.g. geomech_book.errata.comparison) is parsed as MyST, so
     # it may hold math, roles and directives.
     nb_render_markdown_format: myst
     html_context:

@@ -1,17 +1,38 @@
-"""geomech: geometric mechanics of robotic locomotion.
+"""geomech: geometric mechanics of planar robotic locomotion, in numpy.
 
-The numeric core (``SE2``, ``hat``, ``vee``, ``bracket``, ``ad``, the lifted actions, and the
-kinematic snake: ``KinematicSnake``, the gaits, the Lie-group integrator) needs only numpy and
-is imported eagerly. Modules that need sympy or matplotlib (``geomech.symbolic``,
-``geomech.snake_symbolic``, ``geomech.errata``, ``geomech.plotting``, ``geomech.widgets``)
-are imported on first access, so ``import geomech`` stays fast.
+The package reads like the mathematics it implements, one concept a module:
+
+* :mod:`geomech.se2`: the group SE(2) (``SE2``), its Lie algebra (``hat``, ``vee``, ``ad``,
+  ``bracket``);
+* :mod:`geomech.velocities`: lifted actions, body and spatial velocities, the transport of a
+  moving body by the left and right actions, the velocity field of a rigid motion and its
+  instantaneous centre;
+* :mod:`geomech.integrators`: Lie-group integrators (Lie-Euler, RKMK4) for ``g_dot = g xi``;
+* :mod:`geomech.manifolds`: charts and atlases of the circle, the sphere and the torus;
+* :mod:`geomech.locomotion`: the kinematic snake (frames, Jacobians, Pfaffian constraints,
+  the local connection), gaits, the reconstruction of motion, connection vector fields and
+  height functions, and the Hatton-Choset convention converters;
+* :mod:`geomech.symbolic`: the sympy mirror of the algebra and of the snake's derivation
+  (needs sympy, imported on first access).
+
+``import geomech`` needs numpy only.
 """
 
 from __future__ import annotations
 
-from ._lazy import submodule_getattr
-
-from .lifted import (
+from geomech._lazy import submodule_getattr
+from geomech.se2 import (
+    SE2,
+    ad,
+    bracket,
+    compiled_kernels,
+    get_num_threads,
+    hat,
+    set_compiled_kernels,
+    set_num_threads,
+    vee,
+)
+from geomech.velocities import (
     TeLg,
     TeRg,
     TgLginv,
@@ -24,13 +45,18 @@ from .lifted import (
     g_dot_from_spatial,
     spatial_velocity,
 )
-from .se2 import SE2, ad, bracket, compiled_kernels, get_num_threads, hat, set_compiled_kernels, set_num_threads, vee
-from .gaits import EllipseGait, FourierGait, FunctionGait, Gait, paper_gait
-from .snake import KinematicSnake, Trajectory
-from . import gaits, lie_integrators, snake
+from geomech.locomotion import (
+    EllipseGait,
+    FourierGait,
+    FunctionGait,
+    Gait,
+    KinematicSnake,
+    Trajectory,
+    paper_gait,
+)
+from geomech import integrators, locomotion, velocities
 
 __version__ = "0.1.0"
-
 
 __all__ = [
     "SE2",
@@ -61,6 +87,5 @@ __all__ = [
     "FunctionGait",
     "paper_gait",
 ]
-
 
 __getattr__ = submodule_getattr(__name__, globals())

@@ -12,7 +12,7 @@ import numbers
 
 import numpy as np
 
-__all__ = ["as_array", "broadcast_batch", "check_finite"]
+__all__ = ["as_array", "broadcast_batch", "check_finite", "require_instance", "require_se2"]
 
 
 def _describe_trailing(trailing: tuple) -> str:
@@ -106,3 +106,23 @@ def broadcast_batch(shapes: dict, *, where: str = "") -> tuple:
 
 def is_real_number(value) -> bool:
     return isinstance(value, numbers.Real) and not isinstance(value, bool)
+
+
+def require_instance(value, cls, name: str, *, where: str = ""):
+    """Return ``value`` if it is an instance of ``cls``; otherwise raise ``TypeError`` naming it.
+
+    Example:
+        >>> require_instance(1.5, float, "x", where="f")
+        1.5
+    """
+    if not isinstance(value, cls):
+        prefix = f"{where}: " if where else ""
+        raise TypeError(f"{prefix}argument {name!r} must be a {cls.__name__}, got {type(value).__name__}")
+    return value
+
+
+def require_se2(value, name: str, *, where: str = ""):
+    """Return ``value`` if it is an :class:`geomech.SE2`; otherwise raise ``TypeError`` naming it."""
+    from geomech.se2 import SE2  # se2 imports this module
+
+    return require_instance(value, SE2, name, where=where)

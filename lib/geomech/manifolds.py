@@ -37,12 +37,12 @@ Curves, tangent vectors and the tangent bundle (Sections 2.5-2.6)
 
 Example:
     >>> import numpy as np
-    >>> from geomech import manifolds as mf
-    >>> north, south = mf.StereographicChart("north"), mf.StereographicChart("south")
+    >>> from geomech import manifolds
+    >>> north, south = manifolds.StereographicChart("north"), manifolds.StereographicChart("south")
     >>> p = np.array([0.6, 0.0, 0.8])
     >>> north.coordinates(p), south.coordinates(p)
     (array([3., 0.]), array([0.33333333, 0.        ]))
-    >>> mf.transition_map(north, south, [3.0, 0.0])      # w / |w|^2
+    >>> manifolds.transition_map(north, south, [3.0, 0.0])      # w / |w|^2
     array([0.33333333, 0.        ])
 """
 
@@ -52,8 +52,8 @@ import math
 
 import numpy as np
 
-from ._validate import as_array, broadcast_batch, is_real_number
-from .se2 import SE2
+from geomech._validate import as_array, broadcast_batch, is_real_number
+from geomech.se2 import SE2
 
 __all__ = [
     "Chart",
@@ -302,7 +302,7 @@ class StereographicChart(Chart):
     from the south pole ``S = (0, 0, -1)``: ``sigma_S(p) = (X, Y) / (1 + Z)``. Each chart
     covers the sphere minus its pole, with image all of ``R^2``; together they form an atlas
     of ``S^2`` with transition map ``sigma_S o sigma_N^{-1}(w) = w / |w|^2`` on
-    ``R^2 \ {0}`` (see :mod:`geomech.manifolds_symbolic` for the derivation).
+    ``R^2 \ {0}`` (see :mod:`geomech_book.demos.manifolds_symbolic` for the derivation).
 
     Args:
         pole: ``"north"`` or ``"south"``.

@@ -27,7 +27,7 @@ import os
 
 import numpy as np
 
-from ._validate import as_array, broadcast_batch
+from geomech._validate import as_array, broadcast_batch
 
 __all__ = ["SE2", "hat", "vee", "bracket", "ad", "set_num_threads", "get_num_threads",
            "compiled_kernels", "set_compiled_kernels"]
@@ -181,14 +181,14 @@ def _for_blocks(n: int, body, quiet: bool = False, threaded: bool = True) -> Non
         f.result()
 
 
-# The compiled kernels (geomech/_kernels.c, built by `pip install` where a C compiler is
+# The compiled kernels (geomech/_compiled_module.c, built by `pip install` where a C compiler is
 # found): compose in one pass over the data instead of three numpy ufunc passes (at
 # N = 10^6 the difference between the memory-traffic floor and 1.6 times it), exp and log
 # in one pass after numpy's tangents instead of about twenty ufunc passes, and the adjoint
 # matrices row by row (tests/benchmarks). They round as the numpy path does, operation for
 # operation (tests/test_fast_paths.py checks both paths against each other).
 try:
-    from . import _kernels as _compiled_module
+    from geomech import _kernels as _compiled_module
 except ImportError:  # no compiler at install time: the numpy path
     _compiled_module = None
 
@@ -325,7 +325,7 @@ def _log_block(p: np.ndarray, out: np.ndarray) -> None:
 def _exp_block_compiled(xi: np.ndarray, out: np.ndarray) -> None:
     """:func:`_exp_block` with its last sixteen ufunc passes fused into one compiled pass.
 
-    numpy evaluates ``t = tan(w/2)``; ``_kernels.exp_rows`` does the rest, operation for
+    numpy evaluates ``t = tan(w/2)``; ``_compiled_module.exp_rows`` does the rest, operation for
     operation as :func:`_exp_block` (so the two agree to the bit) and without the GIL, so
     that large batches gain from threads.
     """
@@ -338,7 +338,7 @@ def _log_block_compiled(p: np.ndarray, out: np.ndarray) -> None:
     """:func:`_log_block` with its products and series fused into one compiled pass.
 
     numpy evaluates ``theta = atan2(s, c)`` (moved into ``(-pi, pi]``) and ``tan(theta/2)``;
-    ``_kernels.log_rows`` does the rest, operation for operation as :func:`_log_block`.
+    ``_compiled_module.log_rows`` does the rest, operation for operation as :func:`_log_block`.
     """
     theta = out[:, 2]
     np.arctan2(p[:, 1], p[:, 0], out=theta)

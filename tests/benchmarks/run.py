@@ -278,7 +278,7 @@ def bench_single(rep: Report, quick: bool):
 # --------------------------------------------------------------------------- snake
 def _reference_connection(snake, alpha):
     """The Jacobian-propagation path the fast connection replaced (pfaffian + Cramer's rule)."""
-    from geomech.snake import _adj3, _det3
+    from geomech.locomotion.snake import _adj3, _det3
 
     om = snake.pfaffian(alpha)
     num, det = -_adj3(om[..., :3]) @ om[..., 3:], _det3(om[..., :3])
@@ -342,13 +342,13 @@ def bench_snake(rep: Report, quick: bool):
 
 # --------------------------------------------------------------------------- widgets
 def discover_explorers():
-    import geomech.widgets as W
-    from geomech.widgets.base import Explorer
+    from geomech_book import explorers
+    from geomech_book.explorers.base import Explorer
 
     found = {}
     errors = {}
-    for mod in pkgutil.iter_modules(W.__path__):
-        name = f"geomech.widgets.{mod.name}"
+    for mod in pkgutil.iter_modules(explorers.__path__):
+        name = f"geomech_book.explorers.{mod.name}"
         try:
             m = importlib.import_module(name)
         except Exception as exc:  # noqa: BLE001 - a widget being written may not import yet

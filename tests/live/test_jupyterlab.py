@@ -538,7 +538,7 @@ def test_notebook_in_jupyterlab(notebook: str, lab: LabServer, browser) -> None:
 # -- the check checked: it must catch a broken widget and a failing cell -------------------
 
 _BROKEN_WIDGET = '''\
-from geomech.widgets.base import Explorer
+from geomech_book.explorers.base import Explorer
 
 
 class Broken(Explorer):

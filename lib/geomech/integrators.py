@@ -1,0 +1,146 @@
+r"""Lie-group integrators for ``g_dot = g hat(xi(t))`` on SE(2).
+
+The reconstruction equation of a principally kinematic system (paper eq. (37) with
+``xi = A(alpha) alpha_dot``, eq. (119)) gives the body velocity as a known function of time
+along a gait, independent of ``g`` (the connection is invariant under the group). The
+solution is ``g(t) = g(t0) exp(Omega(t))`` locally, where ``Omega`` solves
+
+    Omega_dot = dexpinv_{-Omega}(xi) = xi + 1/2 [Omega, xi] + 1/12 [Omega, [Omega, xi]] + ...
+
+(the left-trivialised ``dexp^-1``; ``[., .]`` is :func:`geomech.bracket`). Integrating this
+algebra ODE with a Runge-Kutta method and mapping back with the exact ``SE2.exp`` at each
+step is the Runge-Kutta-Munthe-Kaas (RKMK) method; with the classical RK4 tableau and the
+``dexp^-1`` series kept through the double commutator it has order 4. Every iterate stays
+exactly in SE(2) (no drift off the group), and the rotation angles of the steps add up
+exactly, so the heading is accumulated without wrapping.
+
+Everything is vectorised over the steps: ``xi`` is sampled at all stage times at once, the
+increments ``Omega_n`` are computed in one go, and the product
+``g0 exp(Omega_0) exp(Omega_1) ...`` is a cumulative sum of rotated translations.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from geomech._validate import as_array
+from geomech.se2 import SE2, bracket
+
+__all__ = ["dexpinv", "rkmk4_increments", "compose_increments", "integrate_body_velocity"]
+
+
+def dexpinv(omega, xi) -> np.ndarray:
+    r"""The truncated left-trivialised inverse ``dexp``: ``xi + [Omega, xi]/2 + [Omega, [Omega, xi]]/12``.
+
+    If ``g(t) = g0 exp(Omega(t))`` then ``g^-1 g_dot = xi`` exactly when
+    ``Omega_dot = dexpinv_{-Omega}(xi)``; this returns that series through second order in
+    ``Omega``, enough for a fourth-order method (the next term, ``-[Omega]^4 xi / 720``,
+    is ``O(h^4)``).
+
+    Args:
+        omega: ``(..., 3)``.
+        xi: ``(..., 3)``.
+
+    Returns:
+        ``(..., 3)``.
+    """
+    b1 = bracket(omega, xi)
+    return xi + 0.5 * b1 + bracket(omega, b1) / 12.0
+
+
+def rkmk4_increments(xi_start, xi_mid, xi_end, h) -> np.ndarray:
+    r"""One RKMK4 step per row: the algebra increment ``Omega`` with ``g_{n+1} = g_n exp(Omega)``.
+
+    Classical RK4 applied to ``Omega_dot = dexpinv_{-Omega}(xi(t))``, ``Omega(t_n) = 0``::
+
+        k1 = xi(t_n)
+        k2 = dexpinv(h/2 k1, xi(t_n + h/2))
+        k3 = dexpinv(h/2 k2, xi(t_n + h/2))
+        k4 = dexpinv(h k3,   xi(t_n + h))
+        Omega = h/6 (k1 + 2 k2 + 2 k3 + k4)
+
+    Args:
+        xi_start: ``xi(t_n)``, shape ``(..., 3)``.
+        xi_mid: ``xi(t_n + h/2)``, shape ``(..., 3)``.
+        xi_end: ``xi(t_n + h)``, shape ``(..., 3)``.
+        h: step sizes, scalar or shape ``(...)``.
+
+    Returns:
+        ``Omega``, shape ``(..., 3)``.
+    """
+    where = "rkmk4_increments"
+    x0 = as_array(xi_start, "xi_start", (3,), where=where)
+    xm = as_array(xi_mid, "xi_mid", (3,), where=where)
+    x1 = as_array(xi_end, "xi_end", (3,), where=where)
+    h = as_array(h, "h", where=where)[..., None]
+    k1 = x0
+    k2 = dexpinv(0.5 * h * k1, xm)
+    k3 = dexpinv(0.5 * h * k2, xm)
+    k4 = dexpinv(h * k3, x1)
+    return h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
+
+
+def compose_increments(g0: SE2, omegas) -> tuple[SE2, np.ndarray]:
+    r"""The poses ``g_n = g0 exp(Omega_0) ... exp(Omega_{n-1})`` for ``n = 0..M``.
+
+    Args:
+        g0: a single ``SE2``.
+        omegas: ``(M, 3)`` algebra increments.
+
+    Returns:
+        ``(g, theta)``: an ``SE2`` of batch shape ``(M + 1,)`` and the *unwrapped* heading
+        ``theta_n = theta_0 + sum_k omega_k``, shape ``(M + 1,)``.
+    """
+    if not isinstance(g0, SE2) or g0.batch_shape != ():
+        raise TypeError("compose_increments: argument 'g0' must be a single SE2 (batch shape ())")
+    om = as_array(omegas, "omegas", (3,), where="compose_increments")
+    if om.ndim != 2:
+        raise ValueError(f"compose_increments: argument 'omegas' must have shape (M, 3), got {om.shape}")
+    steps = SE2.exp(om)
+    theta0 = float(g0.rotation_angle())
+    theta = theta0 + np.concatenate([[0.0], np.cumsum(om[:, 2])])
+    # translation of g_{n+1} = p_n + R(theta_n) t_n
+    dt = steps.translation()
+    c, s = np.cos(theta[:-1]), np.sin(theta[:-1])
+    rotated = np.stack([c * dt[:, 0] - s * dt[:, 1], s * dt[:, 0] + c * dt[:, 1]], axis=-1)
+    p = g0.translation() + np.concatenate([np.zeros((1, 2)), np.cumsum(rotated, axis=0)])
+    g = SE2.from_xy_theta(p[:, 0], p[:, 1], theta)
+    return g, theta
+
+
+def integrate_body_velocity(xi_fun, t0: float, t1: float, steps: int, g0: SE2 | None = None):
+    r"""Solve ``g_dot = g hat(xi(t))`` on ``[t0, t1]`` with RKMK4 on a uniform grid.
+
+    Args:
+        xi_fun: callable mapping a float array of times ``(K,)`` to body velocities ``(K, 3)``.
+        t0: start time.
+        t1: end time (``> t0``).
+        steps: number of steps ``M >= 1``.
+        g0: initial pose (identity by default).
+
+    Returns:
+        ``(t, g, theta)``: times ``(M + 1,)``, poses ``SE2`` of batch shape ``(M + 1,)``, and
+        the unwrapped heading ``(M + 1,)``.
+
+    Example:
+        >>> import numpy as np
+        >>> from geomech import SE2
+        >>> xi = lambda t: np.tile([1.0, 0.0, 1.0], (len(t), 1))   # constant twist
+        >>> t, g, th = integrate_body_velocity(xi, 0.0, 1.0, 4)
+        >>> bool(g[-1].allclose(SE2.exp([1.0, 0.0, 1.0])))
+        True
+    """
+    if not isinstance(steps, (int, np.integer)) or steps < 1:
+        raise ValueError(f"integrate_body_velocity: argument 'steps' must be a positive integer, got {steps!r}")
+    if not (np.isfinite(t0) and np.isfinite(t1) and t1 > t0):
+        raise ValueError(f"integrate_body_velocity: need finite t0 < t1, got t0={t0!r}, t1={t1!r}")
+    g0 = SE2.identity() if g0 is None else g0
+    h = (t1 - t0) / steps
+    t = t0 + h * np.arange(steps + 1)
+    t[-1] = t1
+    tm = t[:-1] + 0.5 * h
+    xi_all = np.asarray(xi_fun(np.concatenate([t, tm])), dtype=float)
+    xi_nodes, xi_mid = xi_all[: steps + 1], xi_all[steps + 1:]
+    om = rkmk4_increments(xi_nodes[:-1], xi_mid, xi_nodes[1:], h)
+    g, theta = compose_increments(g0, om)
+    return t, g, theta

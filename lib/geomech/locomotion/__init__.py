@@ -1,0 +1,40 @@
+"""Planar locomotion: the kinematic snake and its motion (paper Section 3 and Appendix D).
+
+* :mod:`geomech.locomotion.snake`: the model, ``KinematicSnake`` (link frames, Jacobians,
+  Pfaffian constraints, the local connection ``xi = A(alpha) alpha_dot``), and the computed
+  motion ``Trajectory``;
+* :mod:`geomech.locomotion.gaits`: closed loops in shape space (``FourierGait``,
+  ``EllipseGait``, ``FunctionGait``, the paper's ``paper_gait``);
+* :mod:`geomech.locomotion.connection_fields`: connection vector fields, height functions
+  and Stokes estimates of the net motion per cycle;
+* :mod:`geomech.locomotion.hatton`: converters to the rear-to-front, ``xi = -A alpha_dot``
+  convention of Hatton and Choset.
+"""
+
+from __future__ import annotations
+
+from geomech.locomotion.gaits import EllipseGait, FourierGait, FunctionGait, Gait, paper_gait
+from geomech.locomotion.hatton import (
+    connection_from_hatton,
+    connection_to_hatton,
+    link_index_to_hatton,
+    shape_from_hatton,
+    shape_to_hatton,
+)
+from geomech.locomotion.snake import KinematicSnake, Trajectory
+from geomech.locomotion import connection_fields, gaits, hatton, snake
+
+__all__ = [
+    "KinematicSnake",
+    "Trajectory",
+    "Gait",
+    "FourierGait",
+    "EllipseGait",
+    "FunctionGait",
+    "paper_gait",
+    "shape_to_hatton",
+    "shape_from_hatton",
+    "connection_to_hatton",
+    "connection_from_hatton",
+    "link_index_to_hatton",
+]

@@ -1,0 +1,304 @@
+r"""Gaits: prescribed shape trajectories ``t -> alpha(t)`` with exact derivatives.
+
+A gait is a curve in shape space (paper Section 3.3, eq. (121)). The kinematic snake turns
+it into motion through the local connection, ``xi = A(alpha) alpha_dot``
+(:meth:`geomech.locomotion.snake.KinematicSnake.simulate`), so a gait must provide both the shape
+``alpha(t)`` and its exact time derivative ``alpha_dot(t)``: nothing here differentiates
+numerically.
+
+Every gait takes times of any shape ``(...)`` and returns arrays of shape ``(..., n_shape)``
+(``n_shape = N - 1`` joint angles of an ``N``-link snake), in radians and radians per
+second, with ``t`` in seconds.
+
+The paper's gait (eqs. (121)-(122))::
+
+    alpha_1 = 40 sin t,   alpha_2 = -40 sin(t + 25)
+
+prints the amplitude 40 without a unit (it can only be degrees: 40 rad is meaningless for a
+joint angle) and the phase 25 without a unit either. :func:`paper_gait` makes both explicit:
+the amplitude is 40 degrees, and ``phase="25deg"`` or ``phase="25rad"`` picks a reading of
+the phase. The angular frequency is 1 rad/s, so a cycle lasts ``2 pi = 6.283 s``; the paper's
+Section 4 quotes 6.5 s, which matches neither reading (it is presumably read off Figure 8).
+Since ``25 rad = 25 - 8 pi rad = -0.1327 rad = -7.61 deg`` (mod ``2 pi``), the ``"25rad"``
+reading is a much thinner loop traversed in the opposite sense to the ``"25deg"`` one.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+
+import numpy as np
+
+from geomech._validate import as_array, is_real_number
+
+__all__ = [
+    "Gait",
+    "FourierGait",
+    "EllipseGait",
+    "FunctionGait",
+    "paper_gait",
+    "PAPER_AMPLITUDE",
+]
+
+#: The paper's joint amplitude, 40 degrees (eq. (121)), in radians.
+PAPER_AMPLITUDE = math.radians(40.0)
+
+
+def _positive_period(period, where: str):
+    if period is None:
+        return None
+    if not is_real_number(period) or not math.isfinite(period) or period <= 0:
+        raise ValueError(f"{where}: argument 'period' must be a positive finite number or None, got {period!r}")
+    return float(period)
+
+
+class Gait:
+    """Base type of a gait: a shape trajectory with an exact derivative.
+
+    Subclasses implement ``_alpha`` and ``_alpha_dot`` for a float array of times
+    and set :attr:`n_shape` and :attr:`period`.
+
+    Attributes:
+        n_shape: the number of shape variables (joint angles), ``N - 1`` for ``N`` links.
+        period: the period in seconds, or ``None`` if the gait is not periodic. A periodic
+            gait satisfies ``alpha(t + period) == alpha(t)``.
+        name: a short human-readable description.
+    """
+
+    n_shape: int = 0
+    period: float | None = None
+    name: str = "gait"
+
+    def alpha(self, t) -> np.ndarray:
+        """The shape ``alpha(t)`` in radians.
+
+        Args:
+            t: times in seconds, shape ``(...)``.
+
+        Returns:
+            array of shape ``(..., n_shape)``.
+        """
+        t = as_array(t, "t", where=f"{type(self).__name__}.alpha")
+        return self._alpha(t)
+
+    def alpha_dot(self, t) -> np.ndarray:
+        """The exact shape velocity ``d alpha / dt`` in radians per second.
+
+        Args:
+            t: times in seconds, shape ``(...)``.
+
+        Returns:
+            array of shape ``(..., n_shape)``.
+        """
+        t = as_array(t, "t", where=f"{type(self).__name__}.alpha_dot")
+        return self._alpha_dot(t)
+
+    def _alpha(self, t: np.ndarray) -> np.ndarray:  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    def _alpha_dot(self, t: np.ndarray) -> np.ndarray:  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    def __repr__(self) -> str:
+        return f"{type(self).__name__}({self.name}, n_shape={self.n_shape}, period={self.period})"
+
+
+class FourierGait(Gait):
+    r"""A periodic gait given by a truncated Fourier series in each joint angle.
+
+    With ``w = 2 pi / period`` and ``K`` harmonics::
+
+        alpha_j(t) = a_j0 + sum_{k=1..K} ( a_jk cos(k w t) + b_jk sin(k w t) )
+
+    and ``alpha_dot`` is its exact derivative.
+
+    Args:
+        coefficients: array of shape ``(n_shape, 2K + 1)`` ordered
+            ``[a_0, a_1, b_1, a_2, b_2, ..., a_K, b_K]`` for each joint (radians).
+        period: the period in seconds (positive).
+        name: optional description.
+
+    Example:
+        >>> import numpy as np
+        >>> g = FourierGait([[0.0, 0.0, 0.5], [0.0, 0.5, 0.0]], period=2 * np.pi)
+        >>> np.round(g.alpha(np.pi / 2), 12)     # (0.5 sin t, 0.5 cos t)
+        array([0.5, 0. ])
+    """
+
+    def __init__(self, coefficients, period, name: str | None = None):
+        where = "FourierGait"
+        c = as_array(coefficients, "coefficients", where=where)
+        if c.ndim != 2 or c.shape[1] % 2 != 1 or c.shape[0] < 1:
+            raise ValueError(
+                f"{where}: argument 'coefficients' must have shape (n_shape, 2K + 1) "
+                f"([a0, a1, b1, ..., aK, bK] per joint), got shape {c.shape}"
+            )
+        self.period = _positive_period(period, where)
+        if self.period is None:
+            raise ValueError(f"{where}: argument 'period' is required (a Fourier series is periodic)")
+        self.coefficients = c.copy()
+        self.coefficients.setflags(write=False)
+        self.n_shape = c.shape[0]
+        self.n_harmonics = (c.shape[1] - 1) // 2
+        self.name = name or f"Fourier, {self.n_harmonics} harmonic(s), period {self.period:g} s"
+
+    def _phases(self, t):
+        w = 2.0 * np.pi / self.period
+        k = np.arange(1, self.n_harmonics + 1)
+        return w, k, np.multiply.outer(t, k * w)  # (..., K)
+
+    def _alpha(self, t):
+        _, _, ph = self._phases(t)
+        a = self.coefficients[:, 1::2]  # (n, K)
+        b = self.coefficients[:, 2::2]
+        return self.coefficients[:, 0] + np.cos(ph) @ a.T + np.sin(ph) @ b.T
+
+    def _alpha_dot(self, t):
+        w, k, ph = self._phases(t)
+        a = self.coefficients[:, 1::2] * (k * w)
+        b = self.coefficients[:, 2::2] * (k * w)
+        return -np.sin(ph) @ a.T + np.cos(ph) @ b.T
+
+
+class EllipseGait(Gait):
+    r"""An elliptical loop in a two-dimensional shape space (three-link snakes).
+
+    With ``w = 2 pi / period``, ``R`` the rotation by ``tilt`` and ``(a, b) = semi_axes``::
+
+        alpha(t) = center + R(tilt) @ (a cos(w t), s b sin(w t)),   s = +1 (or -1 if clockwise)
+
+    so at ``t = 0`` the shape sits at the end of the first semi-axis, and the loop is run
+    counter-clockwise in the ``(alpha_1, alpha_2)`` plane unless ``clockwise=True``.
+
+    Args:
+        center: shape of the centre, ``(2,)`` radians.
+        semi_axes: ``(a, b)``, non-negative radians.
+        tilt: angle of the first semi-axis from the ``alpha_1`` axis, radians.
+        period: seconds (positive).
+        clockwise: run the loop clockwise.
+    """
+
+    def __init__(self, center, semi_axes, tilt=0.0, period=2 * np.pi, clockwise: bool = False):
+        where = "EllipseGait"
+        self.center = as_array(center, "center", (2,), where=where).reshape(2).copy()
+        ab = as_array(semi_axes, "semi_axes", (2,), where=where).reshape(2).copy()
+        if np.any(ab < 0):
+            raise ValueError(f"{where}: argument 'semi_axes' must be non-negative, got {ab.tolist()}")
+        self.semi_axes = ab
+        tilt_arr = as_array(tilt, "tilt", where=where)
+        if tilt_arr.shape != ():
+            raise ValueError(f"{where}: argument 'tilt' must be a scalar, got shape {tilt_arr.shape}")
+        self.tilt = float(tilt_arr)
+        self.period = _positive_period(period, where)
+        if self.period is None:
+            raise ValueError(f"{where}: argument 'period' is required")
+        self.clockwise = bool(clockwise)
+        self.n_shape = 2
+        self.name = (
+            f"ellipse centre {self.center.tolist()}, semi-axes {ab.tolist()}, tilt {self.tilt:g}, "
+            f"{'clockwise' if clockwise else 'counter-clockwise'}"
+        )
+        c, s = math.cos(self.tilt), math.sin(self.tilt)
+        sign = -1.0 if self.clockwise else 1.0
+        # columns: direction of the cos part and of the sin part
+        self._m = np.array([[c * ab[0], -s * sign * ab[1]], [s * ab[0], c * sign * ab[1]]])
+
+    def _alpha(self, t):
+        w = 2.0 * np.pi / self.period
+        cs = np.stack([np.cos(w * t), np.sin(w * t)], axis=-1)
+        return self.center + cs @ self._m.T
+
+    def _alpha_dot(self, t):
+        w = 2.0 * np.pi / self.period
+        cs = np.stack([-w * np.sin(w * t), w * np.cos(w * t)], axis=-1)
+        return cs @ self._m.T
+
+
+class FunctionGait(Gait):
+    """A gait from two user functions (the derivative must be exact).
+
+    Args:
+        alpha: callable ``t -> (..., n_shape)`` for a float array ``t`` of shape ``(...)``.
+        alpha_dot: callable with the same signature, the exact derivative of ``alpha``.
+        n_shape: the number of shape variables.
+        period: seconds, or ``None`` for a non-periodic gait.
+        name: optional description.
+    """
+
+    def __init__(self, alpha, alpha_dot, n_shape: int, period=None, name: str = "user gait"):
+        where = "FunctionGait"
+        if not callable(alpha) or not callable(alpha_dot):
+            raise TypeError(f"{where}: arguments 'alpha' and 'alpha_dot' must be callables t -> (..., n_shape)")
+        if not isinstance(n_shape, (int, np.integer)) or n_shape < 1:
+            raise ValueError(f"{where}: argument 'n_shape' must be a positive integer, got {n_shape!r}")
+        self._fa, self._fad = alpha, alpha_dot
+        self.n_shape = int(n_shape)
+        self.period = _positive_period(period, where)
+        self.name = name
+
+    def _call(self, f, t, what):
+        out = as_array(f(t), what, where=f"FunctionGait ({self.name})")
+        if out.shape != t.shape + (self.n_shape,):
+            raise ValueError(
+                f"FunctionGait ({self.name}): {what}(t) must return shape {t.shape + (self.n_shape,)} "
+                f"for t of shape {t.shape}, got {out.shape}"
+            )
+        return out
+
+    def _alpha(self, t):
+        return self._call(self._fa, t, "alpha")
+
+    def _alpha_dot(self, t):
+        return self._call(self._fad, t, "alpha_dot")
+
+
+_PHASE_RE = re.compile(r"^\s*([-+]?\d+(?:\.\d*)?)\s*(deg|rad)\s*$")
+
+
+def paper_gait(phase="25deg", amplitude_deg: float = 40.0) -> FourierGait:
+    r"""The paper's lateral-undulation gait, eqs. (121)-(122), with its units made explicit.
+
+    ::
+
+        alpha_1(t) =  A sin t,          alpha_dot_1 =  A cos t
+        alpha_2(t) = -A sin(t + phi),   alpha_dot_2 = -A cos(t + phi)
+
+    with ``A = 40 deg`` (converted to radians), ``t`` in seconds and period ``2 pi`` s.
+
+    Args:
+        phase: ``"25deg"`` (phi = 25 degrees = 0.4363 rad) or ``"25rad"`` (phi = 25 rad,
+            i.e. -7.61 degrees mod 360): the paper prints "25" without a unit. Any string
+            ``"<number>deg"`` / ``"<number>rad"`` is accepted, so that the book can vary it.
+        amplitude_deg: the amplitude ``A`` in degrees (the paper: 40).
+
+    Returns:
+        A :class:`FourierGait` with ``n_shape = 2`` and ``period = 2 pi``.
+
+    Example:
+        >>> import numpy as np
+        >>> g = paper_gait("25deg")
+        >>> np.round(np.degrees(g.alpha(np.pi / 2)), 6)     # (40 sin t, -40 sin(t + 25 deg))
+        array([ 40.      , -36.252311])
+    """
+    if not isinstance(phase, str):
+        raise TypeError(
+            "paper_gait: argument 'phase' must be a string such as '25deg' or '25rad' "
+            f"(the paper's phase 25 has no unit), got {type(phase).__name__}"
+        )
+    m = _PHASE_RE.match(phase)
+    if not m:
+        raise ValueError(
+            f"paper_gait: argument 'phase' must look like '25deg' or '25rad', got {phase!r}"
+        )
+    value, unit = float(m.group(1)), m.group(2)
+    phi = math.radians(value) if unit == "deg" else value
+    if not is_real_number(amplitude_deg) or not math.isfinite(amplitude_deg):
+        raise ValueError(f"paper_gait: argument 'amplitude_deg' must be a finite number, got {amplitude_deg!r}")
+    a = math.radians(amplitude_deg)
+    # -A sin(t + phi) = -A sin(phi) cos t - A cos(phi) sin t
+    coeffs = [[0.0, 0.0, a], [0.0, -a * math.sin(phi), -a * math.cos(phi)]]
+    gait = FourierGait(coeffs, period=2 * np.pi, name=f"paper eq. (121), A = {amplitude_deg:g} deg, phase {phase.strip()}")
+    gait.phase = phi
+    gait.amplitude = a
+    return gait

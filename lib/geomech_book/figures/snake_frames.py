@@ -1,0 +1,397 @@
+"""Figures of the chapter "The three-link kinematic snake": the paper's Figures 6 and 7.
+
+Everything drawn is computed by :class:`~geomech.locomotion.snake.KinematicSnake` (its named frames
+``g_i``, ``h_i``, ``f_i``) and :mod:`geomech_book.demos.snake_geometry` (the wheel axle lines). The
+drawing itself is done by :class:`SnakeArtist`, which the chapter's explorers reuse, so the
+static figures and the widgets draw the same thing. Colours are Okabe-Ito.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from geomech_book.demos import snake_geometry
+from geomech_book.plotting import OKABE_ITO, arc, arrow, draw_frame, new_axes
+from geomech.se2 import SE2
+from geomech.locomotion.snake import KinematicSnake
+
+__all__ = ["LINK_COLORS", "SnakeArtist", "snake_figure", "figure6", "figure7", "fibre_figure"]
+
+#: Colour of link ``i`` (1-based: ``LINK_COLORS[(i - 1) % 6]``); the paper's Figure 13 draws
+#: the middle link red, and so does this cycle for three links.
+LINK_COLORS = (OKABE_ITO["blue"], OKABE_ITO["vermillion"], OKABE_ITO["green"],
+               OKABE_ITO["orange"], OKABE_ITO["purple"], OKABE_ITO["sky"])
+_WHEEL_COLOR = "0.2"
+
+#: Default shape and body pose of the paper's figures (a clearly bent snake, off the origin).
+FIGURE_ALPHA = (0.6, -0.5)
+FIGURE_POSE = (1.2, 0.9, 0.35)
+
+
+def _plt():
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def _as_pose(g_body, where: str) -> SE2:
+    if g_body is None:
+        return SE2.identity()
+    if isinstance(g_body, SE2):
+        if g_body.batch_shape:
+            raise ValueError(f"{where}: argument 'g_body' must be a single pose, got batch shape {g_body.batch_shape}")
+        return g_body
+    xyt = np.asarray(g_body, dtype=float)
+    if xyt.shape != (3,):
+        raise ValueError(f"{where}: argument 'g_body' must be an SE2 or (x, y, theta), got {g_body!r}")
+    return SE2.from_xy_theta(xyt)
+
+
+def _check_snake(snake, where: str) -> KinematicSnake:
+    if snake is None:
+        return KinematicSnake.paper()
+    if not isinstance(snake, KinematicSnake):
+        raise TypeError(f"{where}: argument 'snake' must be a KinematicSnake, got {type(snake).__name__}")
+    return snake
+
+
+class SnakeArtist:
+    r"""Draws a :class:`~geomech.locomotion.snake.KinematicSnake` on matplotlib axes, and redraws it in place.
+
+    For each link ``i``: a thick translucent bar from ``f_i`` to ``h_i`` in the link's colour;
+    for each wheeled link a dark wheel at ``g_i``, rolling along the link, and (optionally)
+    its **axle line**, the dotted line through ``g_i`` along ``g_i``'s ``y`` axis; and
+    (optionally) the named frames ``h_i`` (front end), ``g_i`` (centre) and ``f_i`` (rear
+    end), each with its ``x`` axis solid and ``y`` axis dashed, as
+    :func:`geomech_book.plotting.draw_frame` draws frames.
+
+    Args:
+        ax: matplotlib axes.
+        snake: the snake.
+        frames: which kinds of frame to draw, a subset of ``("h", "g", "f")`` (``()`` for none).
+        axles: draw the wheels' axle lines.
+        labels: label the frames (``$g_1$``, ...).
+        frame_length: length of the drawn frame axes (default ``0.32 * mean(L)``).
+        axle_extent: half-length of the drawn axle lines (default ``4 * sum(L)``; the axes
+            clip them).
+
+    Attributes:
+        links, wheels, axles: lists of artists, front to rear (axles and wheels for the
+            wheeled links only, in :attr:`~geomech.locomotion.snake.KinematicSnake.wheels` order).
+        frames: ``name -> {"x_axis", "y_axis", "origin", "label"}``.
+        data: what :meth:`update` drew last (``"alpha"``, ``"g_body"``, ``"frames"``,
+            ``"axle_points"``, ``"axle_directions"``).
+
+    Example:
+        >>> import matplotlib; matplotlib.use("Agg")
+        >>> import matplotlib.pyplot as plt
+        >>> fig, ax = plt.subplots()
+        >>> art = SnakeArtist(ax, KinematicSnake.paper())
+        >>> d = art.update([0.3, -0.2])
+        >>> sorted(d["frames"])[:3]
+        ['f1', 'f2', 'f3']
+        >>> plt.close(fig)
+    """
+
+    def __init__(self, ax, snake: KinematicSnake, *, frames=("h", "g", "f"), axles: bool = True,
+                 labels: bool = True, frame_length: float | None = None, axle_extent: float | None = None):
+        where = "SnakeArtist"
+        self.snake = _check_snake(snake, where)
+        frames = tuple(frames)
+        bad = [k for k in frames if k not in ("h", "g", "f")]
+        if bad:
+            raise ValueError(f"{where}: argument 'frames' must be a subset of ('h', 'g', 'f'), got {frames!r}")
+        from matplotlib.patches import Polygon
+
+        self.ax = ax
+        L = self.snake.link_lengths
+        scale = float(np.mean(L))
+        self.frame_length = 0.32 * scale if frame_length is None else float(frame_length)
+        self.axle_extent = 4.0 * float(np.sum(L)) if axle_extent is None else float(axle_extent)
+        self._wheel_outline = [
+            np.array([[-0.16, -0.05], [0.16, -0.05], [0.16, 0.05], [-0.16, 0.05]]) * scale
+            for _ in self.snake.wheels
+        ]
+        n = self.snake.n_links
+        self.links = []
+        for i in range(1, n + 1):
+            (line,) = ax.plot([], [], color=LINK_COLORS[(i - 1) % 6], lw=9, alpha=0.35,
+                              solid_capstyle="round", zorder=1)
+            self.links.append(line)
+        self.axles = []
+        if axles:
+            for w in self.snake.wheels:
+                (line,) = ax.plot([], [], color=LINK_COLORS[(w - 1) % 6], lw=1.1, ls=":", zorder=1.5)
+                self.axles.append(line)
+        self.wheels = []
+        for k, _ in enumerate(self.snake.wheels):
+            patch = Polygon(self._wheel_outline[k], closed=True, facecolor=_WHEEL_COLOR,
+                            edgecolor=_WHEEL_COLOR, zorder=2.5)
+            ax.add_patch(patch)
+            self.wheels.append(patch)
+        (self.joints,) = ax.plot([], [], "o", color="0.15", ms=4.5, zorder=2.6)
+        self.frames = {}
+        self._label_offsets = {}
+        for i in range(1, n + 1):
+            col = LINK_COLORS[(i - 1) % 6]
+            for kind in frames:
+                name = f"{kind}{i}"
+                (x_axis,) = ax.plot([], [], color=col, lw=1.5, zorder=3)
+                (y_axis,) = ax.plot([], [], color=col, lw=1.5, ls="--", zorder=3)
+                (origin,) = ax.plot([], [], "o", color=col, ms=3, zorder=3)
+                label = None
+                if labels:
+                    label = ax.text(0, 0, f"${kind}_{{{i}}}$", color=col, ha="center", va="center",
+                                    fontsize=10, zorder=4)
+                self.frames[name] = {"x_axis": x_axis, "y_axis": y_axis, "origin": origin, "label": label}
+                # labels in the frame's own axes: h ahead-left, f behind-right, g right of the wheel
+                off = {"h": (-0.16, 0.2), "g": (0.12, -0.2), "f": (0.16, -0.2)}[kind]
+                self._label_offsets[name] = np.array(off) * scale
+        self.data = {}
+
+    def update(self, alpha, g_body: SE2 | None = None) -> dict:
+        """Redraw the snake at shape ``alpha`` with body pose ``g_body`` (identity by default).
+
+        Returns:
+            the drawn data (see :attr:`data`).
+        """
+        g = _as_pose(g_body, "SnakeArtist.update")
+        a = np.asarray(alpha, dtype=float)
+        if a.shape != (self.snake.n_joints,):
+            raise ValueError(
+                f"SnakeArtist.update: argument 'alpha' must have shape ({self.snake.n_joints},), got {a.shape}"
+            )
+        fr = self.snake.frames(a, g)
+        n = self.snake.n_links
+        for i in range(1, n + 1):
+            f, h = fr[f"f{i}"].translation(), fr[f"h{i}"].translation()
+            self.links[i - 1].set_data([f[0], h[0]], [f[1], h[1]])
+        points, dirs = snake_geometry.axle_lines(self.snake, a, g)
+        for k, line in enumerate(self.axles):
+            p, d = points[k], dirs[k]
+            ends = np.array([p - self.axle_extent * d, p + self.axle_extent * d])
+            line.set_data(ends[:, 0], ends[:, 1])
+        for k, (w, patch) in enumerate(zip(self.snake.wheels, self.wheels)):
+            patch.set_xy(fr[f"g{w}"] @ self._wheel_outline[k])
+        joints = np.array([fr[f"f{i}"].translation() for i in range(1, n)])
+        self.joints.set_data(joints[:, 0], joints[:, 1])
+        length = self.frame_length
+        for name, art in self.frames.items():
+            pose = fr[name]
+            o = pose @ np.zeros(2)
+            ex = pose @ np.array([length, 0.0])
+            ey = pose @ np.array([0.0, length])
+            art["x_axis"].set_data([o[0], ex[0]], [o[1], ex[1]])
+            art["y_axis"].set_data([o[0], ey[0]], [o[1], ey[1]])
+            art["origin"].set_data([o[0]], [o[1]])
+            if art["label"] is not None:
+                art["label"].set_position(tuple(pose @ self._label_offsets[name]))
+        self.data = {"alpha": a.copy(), "g_body": g, "frames": fr, "axle_points": points,
+                     "axle_directions": dirs}
+        return self.data
+
+
+def _limits(frames: dict, pad: float, min_aspect: float = 0.45):
+    """Rectangular limits around the frames' origins (height at least ``min_aspect`` x width)."""
+    pts = np.array([p.translation() for p in frames.values()])
+    lo, hi = pts.min(axis=0) - pad, pts.max(axis=0) + pad
+    c, half = 0.5 * (lo + hi), 0.5 * (hi - lo)
+    half[1] = max(half[1], min_aspect * half[0])
+    half[0] = max(half[0], min_aspect * half[1])
+    return (c[0] - half[0], c[0] + half[0], c[1] - half[1], c[1] + half[1])
+
+
+def _figsize(limits, width: float = 8.0):
+    dx, dy = limits[1] - limits[0], limits[3] - limits[2]
+    return (width, float(np.clip(width * dy / dx + 0.6, 3.2, 7.0)))
+
+
+def _legend(ax, axles: bool):
+    ax.plot([], [], color="0.3", lw=1.5, label="frame $x$ axis")
+    ax.plot([], [], color="0.3", lw=1.5, ls="--", label="frame $y$ axis")
+    if axles:
+        ax.plot([], [], color="0.3", lw=1.1, ls=":", label="wheel axle line")
+    ax.legend(loc="lower right", fontsize=8, framealpha=0.9)
+
+
+def snake_figure(snake: KinematicSnake | None = None, alpha=None, g_body=None, *, frames=("h", "g", "f"),
+                 axles: bool = True, title: str | None = None, figsize=None):
+    r"""A snake of any number of links drawn with its named frames and wheel axle lines.
+
+    Args:
+        snake: the snake (the paper's three-link snake by default).
+        alpha: its shape (default: ``0.45`` rad at every joint, alternating in sign).
+        g_body: the body link's pose, an ``SE2`` or ``(x, y, theta)`` (identity by default).
+        frames: the kinds of frame to draw (see :class:`SnakeArtist`).
+        axles: draw the axle lines.
+        title: the axes title.
+        figsize: the figure size in inches (default: 8 inches wide, the height to fit).
+
+    Returns:
+        a matplotlib ``Figure`` (closed in pyplot); ``fig.snake``, ``fig.alpha``,
+        ``fig.g_body``, ``fig.frames`` (``name -> SE2``, from :meth:`~geomech.locomotion.snake.KinematicSnake.frames`)
+        and ``fig.axle_points``, ``fig.axle_directions`` hold what was drawn.
+    """
+    where = "snake_figure"
+    snake = _check_snake(snake, where)
+    if alpha is None:
+        alpha = 0.45 * (-1.0) ** np.arange(snake.n_joints)
+    g = _as_pose(g_body, where)
+    plt = _plt()
+    lim = _limits(snake.frames(alpha, g), pad=0.45 * float(np.mean(snake.link_lengths)))
+    fig, ax = plt.subplots(figsize=_figsize(lim) if figsize is None else figsize)
+    art = SnakeArtist(ax, snake, frames=frames, axles=axles)
+    data = art.update(alpha, g)
+    new_axes(ax, limits=lim, title=title)
+    _legend(ax, axles)
+    fig.tight_layout()
+    _attach(fig, snake, data)
+    fig.artist = art
+    plt.close(fig)
+    return fig
+
+
+def _attach(fig, snake, data):
+    fig.snake = snake
+    fig.alpha = data["alpha"]
+    fig.g_body = data["g_body"]
+    fig.frames = data["frames"]
+    fig.axle_points = data["axle_points"]
+    fig.axle_directions = data["axle_directions"]
+
+
+def _angle_arc(ax, centre, start, sweep, radius, label, color, label_radius=1.45):
+    arc(ax, np.asarray(centre), radius, start, sweep)
+    mid = start + 0.5 * sweep
+    p = np.asarray(centre) + label_radius * radius * np.array([np.cos(mid), np.sin(mid)])
+    ax.text(p[0], p[1], label, color=color, ha="center", va="center", fontsize=12)
+
+
+def figure6(alpha=FIGURE_ALPHA, g_body=FIGURE_POSE, L: float = 1.0):
+    r"""Paper Figure 6, reproduced: the symmetric three-link snake, its wheels, angles and pose.
+
+    Draws the three links (length ``L``) with a passive wheel at each link's centre (axle
+    perpendicular to the link, its line dotted), the joint angles ``alpha_1`` (link 1
+    relative to link 2) and ``alpha_2`` (link 2 relative to link 3), each as an arc from
+    the rear link's direction to the front link's, and the body pose ``(x, y, theta)`` of
+    ``g_2`` in the world frame ``O``.
+
+    Args:
+        alpha: the shape ``(alpha_1, alpha_2)`` in radians.
+        g_body: the pose of ``g_2``, an ``SE2`` or ``(x, y, theta)``.
+        L: the link length.
+
+    Returns:
+        a ``Figure`` with the drawn data attached (see :func:`snake_figure`), plus
+        ``fig.angles`` (``{"alpha1": (centre, start, sweep), ...}``, the drawn arcs).
+    """
+    snake = KinematicSnake.paper(L)
+    g = _as_pose(g_body, "figure6")
+    plt = _plt()
+    lim = _limits({**snake.frames(alpha, g), "O": SE2.identity()}, pad=0.55 * L)
+    fig, ax = plt.subplots(figsize=_figsize(lim, 7.5))
+    art = SnakeArtist(ax, snake, frames=("g",), labels=False)
+    data = art.update(alpha, g)
+    fr = data["frames"]
+    new_axes(ax, limits=lim, title="The symmetric three-link kinematic snake")
+    draw_frame(ax, SE2.identity(), label="$O$", color="0.4", length=0.5 * L)
+    # the body pose (x, y, theta) of g2
+    o2 = fr["g2"].translation()
+    arrow(ax, np.zeros(2), o2)
+    ax.text(*(0.5 * o2 + np.array([0.05, -0.18]) * L), r"$(x, y)$", fontsize=11, color="0.25")
+    ax.plot([o2[0], o2[0] + 0.7 * L], [o2[1], o2[1]], color="0.5", lw=0.8, ls="--")
+    theta = float(fr["g2"].rotation_angle())
+    _angle_arc(ax, o2, 0.0, theta, 0.36 * L, r"$\theta$", "0.2", label_radius=1.25)
+    # the joint angles: from the rear link's direction (dashed extension) to the front link's
+    angles = {}
+    for i in (1, 2):
+        joint = fr[f"f{i}"].translation()
+        rear_dir = float(fr[f"g{i + 1}"].rotation_angle())
+        front_dir = float(fr[f"g{i}"].rotation_angle())
+        ext = joint + 0.55 * L * np.array([np.cos(rear_dir), np.sin(rear_dir)])
+        ax.plot([joint[0], ext[0]], [joint[1], ext[1]], color="0.5", lw=0.8, ls="--")
+        sweep = float(np.angle(np.exp(1j * (front_dir - rear_dir))))
+        _angle_arc(ax, joint, rear_dir, sweep, 0.28 * L, rf"$\alpha_{i}$", "0.2", label_radius=1.7)
+        angles[f"alpha{i}"] = (joint, rear_dir, sweep)
+    for i in (1, 2, 3):
+        p = fr[f"g{i}"] @ np.array([0.0, 0.3 * L])
+        ax.text(p[0], p[1], f"link {i}", color=LINK_COLORS[i - 1], ha="center", va="center", fontsize=9)
+    ax.plot([], [], color="0.3", lw=1.1, ls=":", label="wheel axle line")
+    ax.plot([], [], color="0.3", lw=1.5, label="link frames $g_i$ ($x$ axis)")
+    ax.plot([], [], color="0.3", lw=1.5, ls="--", label="link frames $g_i$ ($y$ axis)")
+    ax.legend(loc="lower right", fontsize=8, framealpha=0.9)
+    fig.tight_layout()
+    _attach(fig, snake, data)
+    fig.angles = angles
+    fig.artist = art
+    plt.close(fig)
+    return fig
+
+
+def figure7(alpha=FIGURE_ALPHA, g_body=None, L: float = 1.0):
+    r"""Paper Figure 7, reproduced: the frames ``h_i``, ``g_i``, ``f_i`` on the three links.
+
+    ``g_i`` is the centre of link ``i``, ``h_i = g_i T(L/2)`` its front end and
+    ``f_i = g_i T(-L/2)`` its rear end; at joint ``i`` the frames ``f_i`` and ``h_{i+1}``
+    share their origin and differ by the rotation ``R(alpha_i)``.
+
+    Args:
+        alpha: the shape ``(alpha_1, alpha_2)``.
+        g_body: the pose of ``g_2`` (identity by default: the body frame is the world frame).
+        L: the link length.
+
+    Returns:
+        a ``Figure`` with the drawn data attached (see :func:`snake_figure`).
+    """
+    fig = snake_figure(KinematicSnake.paper(L), alpha, g_body, frames=("h", "g", "f"), axles=False,
+                       title="The frames $h_i$, $g_i$, $f_i$ of the three links")
+    return fig
+
+
+def fibre_figure(alpha=FIGURE_ALPHA, poses=((-1.6, -0.6, -0.4), (0.4, 0.9, 0.9), (2.2, -0.4, 2.6)),
+                 shapes=((0.0, 0.0), (0.9, 0.9), (-0.9, -0.9)), L: float = 1.0):
+    r"""The principal fibre bundle ``Q = SE(2) x M`` of the snake, drawn: a fibre and a section.
+
+    Left: one shape ``alpha`` at several body poses ``g`` (the fibre over ``alpha``: the
+    group ``SE(2)`` moves the whole snake rigidly, ``frames(alpha, h g) = h frames(alpha, g)``).
+    Right: several shapes at one body pose (the identity): moving in the shape space ``M``
+    changes the joint angles and leaves ``g_2`` where it is.
+
+    Args:
+        alpha: the shape of the left panel.
+        poses: body poses ``(x, y, theta)`` of the left panel.
+        shapes: the shapes of the right panel.
+        L: the link length.
+
+    Returns:
+        a ``Figure`` with ``fig.fibre`` (a list of frame dicts, one per pose) and
+        ``fig.section`` (one per shape), from :meth:`~geomech.locomotion.snake.KinematicSnake.frames`.
+    """
+    snake = KinematicSnake.paper(L)
+    plt = _plt()
+    fig, axes = plt.subplots(1, 2, figsize=(11.0, 4.6))
+    fibre, section = [], []
+    for xyt in poses:
+        art = SnakeArtist(axes[0], snake, frames=("g",), axles=False, labels=False)
+        fibre.append(art.update(alpha, _as_pose(xyt, "fibre_figure"))["frames"])
+    for a in shapes:
+        art = SnakeArtist(axes[1], snake, frames=("g",), axles=False, labels=False)
+        fr = art.update(a)["frames"]
+        section.append(fr)
+        p = fr["h1"] @ np.array([0.12 * L, 0.0])
+        axes[1].text(p[0], p[1], rf"$\alpha = ({a[0]:.1f}, {a[1]:.1f})$", fontsize=9, ha="left", va="center")
+    lim0 = _limits({f"{k}{j}": v for j, fr in enumerate(fibre) for k, v in fr.items()}, pad=0.6 * L)
+    new_axes(axes[0], limits=lim0, title=rf"a fibre: one shape $\alpha = ({alpha[0]:.1f}, {alpha[1]:.1f})$, "
+                                         "three positions $g \\in SE(2)$")
+    lim1 = _limits({f"{k}{j}": v for j, fr in enumerate(section) for k, v in fr.items()}, pad=0.6 * L)
+    lim1 = (lim1[0], lim1[1] + 1.0 * L, lim1[2], lim1[3])
+    new_axes(axes[1], limits=lim1, title="moving in the shape space: three shapes, one position $g_2 = e$")
+    for ax in axes:
+        ax.title.set_fontsize(10)
+    fig.tight_layout()
+    fig.snake = snake
+    fig.fibre = fibre
+    fig.section = section
+    fig.poses = [_as_pose(p, "fibre_figure") for p in poses]
+    plt.close(fig)
+    return fig

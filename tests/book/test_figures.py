@@ -1,0 +1,48 @@
+"""The reproduced figures are computed from the model: check the geometry they draw."""
+
+from __future__ import annotations
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import numpy as np
+
+from geomech import SE2
+from geomech_book.figures import figure4
+from geomech_book.plotting import BODY_OUTLINE, jshtml
+
+
+def test_figure4_positions_are_the_left_and_right_actions():
+    g = SE2.from_xy_theta(0.7, -1.2, 0.4)
+    h = SE2.from_xy_theta(1.1, 0.3, -0.9)
+    fig = figure4(g, h)
+    left, right = fig.poses["left"], fig.poses["right"]
+    assert left[0].allclose(g) and right[0].allclose(g)
+    assert left[2].allclose(h @ g)      # paper eqs. (12)-(14)
+    assert right[2].allclose(g @ h)     # paper eqs. (15)-(17)
+    # intermediate positions: world-frame rotation first (a), body-frame translation first (b)
+    assert left[1].allclose(SE2.from_xy_theta(0, 0, -0.9) @ g)
+    assert right[1].allclose(g @ SE2.from_xy_theta(1.1, 0.3, 0.0))
+    # the bodies drawn in panel (a) are the computed poses
+    drawn = [np.asarray(p.get_xy())[:5] for p in fig.axes[0].patches]
+    for pose in left:
+        assert any(np.allclose(d, pose @ BODY_OUTLINE) for d in drawn)
+
+
+def test_jshtml_strips_the_font_awesome_cdn_link():
+    import matplotlib.pyplot as plt
+    from matplotlib import animation
+
+    fig, ax = plt.subplots()
+    (line,) = ax.plot([0, 1], [0, 1])
+    anim = animation.FuncAnimation(fig, lambda i: line.set_ydata([0, i]), frames=2)
+    html = jshtml(anim, alt='A line "rising" & turning')
+    plt.close(fig)
+    assert "font-awesome" not in html.lower() and "cdnjs" not in html
+    assert "anim" in html  # the player itself is still there
+    assert 'alt="A line &quot;rising&quot; &amp; turning"' in html
+    import pytest
+
+    with pytest.raises(ValueError, match="'alt' must be a non-empty"):
+        jshtml(anim, alt=" ")
