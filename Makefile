@@ -8,7 +8,7 @@
 #   make clean      remove _build/
 #   make bench      benchmarks beside peer libraries, in their own venv (.venv-bench);
 #                   writes book/_generated/benchmarks.{json,md}.  Not part of `make test`.
-#                   `make bench BENCH_BOOK=1` also times a clean jupyter-book build.
+#                   `make bench BENCH_BOOK=1` also times a clean jupyter-book build and `make test`.
 #
 # Set-up is incremental: the venv is (re)installed when requirements.txt,
 # constraints.txt or lib/pyproject.toml change, the vendored JavaScript when
@@ -50,7 +50,7 @@ BENCH_FLAGS ?=
 
 setup: $(VENV_STAMP) $(VENDOR_STAMP) $(CHROMIUM)
 
-$(VENV_STAMP): requirements.txt constraints.txt lib/pyproject.toml lib/setup.py lib/geomech/_kernels.c
+$(VENV_STAMP): requirements.txt constraints.txt lib/pyproject.toml
 	[ -x $(PY) ] || $(PYTHON3) -m venv $(VENV)
 	$(PY) -m pip install -r requirements.txt -c constraints.txt
 	touch $@
@@ -116,7 +116,7 @@ clean:
 # the bench environment's own pins (tests/benchmarks/constraints.txt).  OPENBLAS_CORETYPE / OPENBLAS_L2_SIZE (set on
 # some of these machines for old OpenBLAS builds) slow a current numpy down: they are
 # unset for the benchmark command only; the report records the BLAS kernel in use.
-$(BENCH_STAMP): requirements.txt constraints.txt lib/pyproject.toml lib/setup.py lib/geomech/_kernels.c tests/benchmarks/requirements.txt tests/benchmarks/constraints.txt
+$(BENCH_STAMP): requirements.txt constraints.txt lib/pyproject.toml tests/benchmarks/requirements.txt tests/benchmarks/constraints.txt
 	[ -x $(BENCH_PY) ] || $(PYTHON3) -m venv $(BENCH_VENV)
 	grep -v '^numpy==' requirements.txt > $(BENCH_VENV)/requirements-book.txt
 	grep -v '^numpy==' constraints.txt > $(BENCH_VENV)/constraints-book.txt

@@ -3,6 +3,9 @@
 format: jb-book
 root: book/intro
 parts:
+  - caption: Before you start
+    chapters:
+      - file: book/prerequisites
   - caption: Geometric mechanics on SE(2)
     chapters:
       - file: book/manifolds
@@ -14,6 +17,7 @@ parts:
     chapters:
       - file: book/snake_frames
       - file: book/snake_connection
+      - file: book/nonholonomy
       - file: book/snake_gaits
       - file: book/snake_motion
   - caption: Reference
@@ -22,15 +26,14 @@ parts:
       - file: book/api/index
         sections:
           - file: book/api/se2
-          - file: book/api/lifted
-          - file: book/api/symbolic
-          - file: book/api/snake
-          - file: book/api/paper_errata
-          - file: book/api/plotting
-          - file: book/api/manifolds
           - file: book/api/velocities
-          - file: book/api/snake_chapters
-          - file: book/api/paper_chapters
+          - file: book/api/integrators
+          - file: book/api/manifolds
+          - file: book/api/locomotion
+          - file: book/api/symbolic
+          - file: book/api/book_paper
+          - file: book/api/book_chapters
+          - file: book/api/book_demos
   - caption: Appendices
     chapters:
       - file: book/appendix_errata

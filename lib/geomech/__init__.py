@@ -21,40 +21,16 @@ The package reads like the mathematics it implements, one concept a module:
 from __future__ import annotations
 
 from geomech._lazy import submodule_getattr
-from geomech.se2 import (
-    SE2,
-    ad,
-    bracket,
-    compiled_kernels,
-    get_num_threads,
-    hat,
-    set_compiled_kernels,
-    set_num_threads,
-    vee,
-)
-from geomech.velocities import (
-    TeLg,
-    TeRg,
-    TgLginv,
-    TgLh,
-    TgRginv,
-    TgRh,
-    adjoint_from_lifted_actions,
-    body_velocity,
-    g_dot_from_body,
-    g_dot_from_spatial,
-    spatial_velocity,
-)
-from geomech.locomotion import (
-    EllipseGait,
-    FourierGait,
-    FunctionGait,
-    Gait,
-    KinematicSnake,
-    Trajectory,
-    paper_gait,
-)
-from geomech import integrators, locomotion, velocities
+from geomech.se2 import SE2, ad, bracket, hat, vee
+
+# The rest is imported on first use (``geomech.KinematicSnake``, ``from geomech import body_velocity``),
+# so that ``import geomech`` costs little more than ``import numpy``.
+_LAZY_NAMES = {
+    **dict.fromkeys(["TgLh", "TgRh", "TeLg", "TgLginv", "TeRg", "TgRginv", "adjoint_from_lifted_actions",
+                     "body_velocity", "spatial_velocity", "g_dot_from_body", "g_dot_from_spatial"], "velocities"),
+    **dict.fromkeys(["KinematicSnake", "Trajectory", "Gait", "FourierGait", "EllipseGait", "FunctionGait",
+                     "paper_gait"], "locomotion"),
+}
 
 __version__ = "0.1.0"
 
@@ -64,10 +40,6 @@ __all__ = [
     "vee",
     "bracket",
     "ad",
-    "set_num_threads",
-    "get_num_threads",
-    "compiled_kernels",
-    "set_compiled_kernels",
     "TgLh",
     "TgRh",
     "TeLg",
@@ -88,4 +60,8 @@ __all__ = [
     "paper_gait",
 ]
 
-__getattr__ = submodule_getattr(__name__, globals())
+__getattr__ = submodule_getattr(__name__, globals(), _LAZY_NAMES)
+
+
+def __dir__():
+    return sorted(set(globals()) | set(__all__))

@@ -1,4 +1,4 @@
-r"""Lie-group integrators for ``g_dot = g hat(xi(t))`` on SE(2).
+r"""Lie-group integrators for ``g_dot = g hat(xi(t))`` on SE(2): Lie-Euler and RKMK4.
 
 The reconstruction equation of a principally kinematic system (paper eq. (37) with
 ``xi = A(alpha) alpha_dot``, eq. (119)) gives the body velocity as a known function of time
@@ -14,6 +14,10 @@ step is the Runge-Kutta-Munthe-Kaas (RKMK) method; with the classical RK4 tablea
 exactly in SE(2) (no drift off the group), and the rotation angles of the steps add up
 exactly, so the heading is accumulated without wrapping.
 
+The first-order Lie-Euler method ``g_{n+1} = g_n exp(h xi(t_n))`` (:func:`lie_euler`) stays on
+the group too; RKMK4 (:func:`integrate_body_velocity`) has order 4. Both take the body
+velocity as a function of time, ``xi_fun(t) -> (K, 3)`` for a float array ``t`` of shape ``(K,)``.
+
 Everything is vectorised over the steps: ``xi`` is sampled at all stage times at once, the
 increments ``Omega_n`` are computed in one go, and the product
 ``g0 exp(Omega_0) exp(Omega_1) ...`` is a cumulative sum of rotated translations.
@@ -23,10 +27,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from geomech._validate import as_array
+import math
+
+from geomech._validate import as_array, broadcast_batch, is_real_number, require_se2
 from geomech.se2 import SE2, bracket
 
-__all__ = ["dexpinv", "rkmk4_increments", "compose_increments", "integrate_body_velocity"]
+__all__ = ["dexpinv", "rkmk4_increments", "compose_increments", "integrate_body_velocity", "lie_euler"]
 
 
 def dexpinv(omega, xi) -> np.ndarray:
@@ -44,6 +50,14 @@ def dexpinv(omega, xi) -> np.ndarray:
     Returns:
         ``(..., 3)``.
     """
+    omega = as_array(omega, "omega", (3,), where="dexpinv")
+    xi = as_array(xi, "xi", (3,), where="dexpinv")
+    broadcast_batch({"omega": omega.shape[:-1], "xi": xi.shape[:-1]}, where="dexpinv")
+    return _dexpinv(omega, xi)
+
+
+def _dexpinv(omega: np.ndarray, xi: np.ndarray) -> np.ndarray:
+    """:func:`dexpinv` for arguments already checked."""
     b1 = bracket(omega, xi)
     return xi + 0.5 * b1 + bracket(omega, b1) / 12.0
 
@@ -72,11 +86,14 @@ def rkmk4_increments(xi_start, xi_mid, xi_end, h) -> np.ndarray:
     x0 = as_array(xi_start, "xi_start", (3,), where=where)
     xm = as_array(xi_mid, "xi_mid", (3,), where=where)
     x1 = as_array(xi_end, "xi_end", (3,), where=where)
-    h = as_array(h, "h", where=where)[..., None]
+    h = as_array(h, "h", where=where)
+    broadcast_batch({"xi_start": x0.shape[:-1], "xi_mid": xm.shape[:-1], "xi_end": x1.shape[:-1], "h": h.shape},
+                    where=where)
+    h = h[..., None]
     k1 = x0
-    k2 = dexpinv(0.5 * h * k1, xm)
-    k3 = dexpinv(0.5 * h * k2, xm)
-    k4 = dexpinv(h * k3, x1)
+    k2 = _dexpinv(0.5 * h * k1, xm)
+    k3 = _dexpinv(0.5 * h * k2, xm)
+    k4 = _dexpinv(h * k3, x1)
     return h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
 
 
@@ -91,8 +108,7 @@ def compose_increments(g0: SE2, omegas) -> tuple[SE2, np.ndarray]:
         ``(g, theta)``: an ``SE2`` of batch shape ``(M + 1,)`` and the *unwrapped* heading
         ``theta_n = theta_0 + sum_k omega_k``, shape ``(M + 1,)``.
     """
-    if not isinstance(g0, SE2) or g0.batch_shape != ():
-        raise TypeError("compose_increments: argument 'g0' must be a single SE2 (batch shape ())")
+    _require_single_pose(g0, "compose_increments")
     om = as_array(omegas, "omegas", (3,), where="compose_increments")
     if om.ndim != 2:
         raise ValueError(f"compose_increments: argument 'omegas' must have shape (M, 3), got {om.shape}")
@@ -108,11 +124,43 @@ def compose_increments(g0: SE2, omegas) -> tuple[SE2, np.ndarray]:
     return g, theta
 
 
+def _require_single_pose(g0, where: str) -> SE2:
+    require_se2(g0, "g0", where=where)
+    if g0.batch_shape != ():
+        raise ValueError(f"{where}: argument 'g0' must be a single SE2 (batch shape ()), got batch shape {g0.batch_shape}")
+    return g0
+
+
+def _uniform_grid(t0, t1, steps, where: str) -> np.ndarray:
+    """``steps + 1`` equally spaced times from ``t0`` to ``t1`` (the last exactly ``t1``)."""
+    if isinstance(steps, bool) or not isinstance(steps, (int, np.integer)) or steps < 1:
+        raise ValueError(f"{where}: argument 'steps' must be a positive integer, got {steps!r}")
+    for name, value in (("t0", t0), ("t1", t1)):
+        if not is_real_number(value) or not math.isfinite(value):
+            raise ValueError(f"{where}: argument {name!r} must be a finite real number, got {value!r}")
+    if not t1 > t0:
+        raise ValueError(f"{where}: need t0 < t1, got t0={t0!r}, t1={t1!r}")
+    t = t0 + (t1 - t0) / steps * np.arange(steps + 1)
+    t[-1] = t1
+    return t
+
+
+def _sample_body_velocity(xi_fun, t: np.ndarray, where: str) -> np.ndarray:
+    """``xi_fun(t)`` checked: real, finite, shape ``(K, 3)`` for ``K`` times."""
+    if not callable(xi_fun):
+        raise TypeError(f"{where}: argument 'xi_fun' must be a callable t -> (K, 3), got {type(xi_fun).__name__}")
+    xi = as_array(xi_fun(t), "xi_fun(t)", (3,), where=where)
+    if xi.shape != t.shape + (3,):
+        raise ValueError(f"{where}: argument 'xi_fun' must return shape {t.shape + (3,)} for times of shape {t.shape}, got {xi.shape}")
+    return xi
+
+
 def integrate_body_velocity(xi_fun, t0: float, t1: float, steps: int, g0: SE2 | None = None):
     r"""Solve ``g_dot = g hat(xi(t))`` on ``[t0, t1]`` with RKMK4 on a uniform grid.
 
     Args:
-        xi_fun: callable mapping a float array of times ``(K,)`` to body velocities ``(K, 3)``.
+        xi_fun: callable mapping a float array of times ``(K,)`` to body velocities ``(K, 3)``
+            (real and finite).
         t0: start time.
         t1: end time (``> t0``).
         steps: number of steps ``M >= 1``.
@@ -130,17 +178,42 @@ def integrate_body_velocity(xi_fun, t0: float, t1: float, steps: int, g0: SE2 | 
         >>> bool(g[-1].allclose(SE2.exp([1.0, 0.0, 1.0])))
         True
     """
-    if not isinstance(steps, (int, np.integer)) or steps < 1:
-        raise ValueError(f"integrate_body_velocity: argument 'steps' must be a positive integer, got {steps!r}")
-    if not (np.isfinite(t0) and np.isfinite(t1) and t1 > t0):
-        raise ValueError(f"integrate_body_velocity: need finite t0 < t1, got t0={t0!r}, t1={t1!r}")
-    g0 = SE2.identity() if g0 is None else g0
-    h = (t1 - t0) / steps
-    t = t0 + h * np.arange(steps + 1)
-    t[-1] = t1
-    tm = t[:-1] + 0.5 * h
-    xi_all = np.asarray(xi_fun(np.concatenate([t, tm])), dtype=float)
+    where = "integrate_body_velocity"
+    t = _uniform_grid(t0, t1, steps, where)
+    g0 = SE2.identity() if g0 is None else _require_single_pose(g0, where)
+    h = t[1] - t[0]
+    xi_all = _sample_body_velocity(xi_fun, np.concatenate([t, t[:-1] + 0.5 * h]), where)
     xi_nodes, xi_mid = xi_all[: steps + 1], xi_all[steps + 1:]
     om = rkmk4_increments(xi_nodes[:-1], xi_mid, xi_nodes[1:], h)
     g, theta = compose_increments(g0, om)
     return t, g, theta
+
+
+def lie_euler(xi_fun, t0: float, t1: float, steps: int, g0: SE2 | None = None):
+    r"""Solve ``g_dot = g hat(xi(t))`` with the first-order Lie-Euler method ``g_{n+1} = g_n exp(h xi(t_n))``.
+
+    Like :func:`integrate_body_velocity` every iterate is exactly in SE(2), but the global
+    error is ``O(h)`` instead of ``O(h^4)``.
+
+    Args:
+        xi_fun: callable mapping a float array of times ``(K,)`` to body velocities ``(K, 3)``.
+        t0: start time.
+        t1: end time (``> t0``).
+        steps: number of steps ``M >= 1``.
+        g0: initial pose (identity by default).
+
+    Returns:
+        ``(t, g, theta)`` as :func:`integrate_body_velocity`.
+
+    Example:
+        >>> import numpy as np
+        >>> xi = lambda t: np.stack([np.ones_like(t), 0 * t, t], axis=-1)
+        >>> t, g, th = lie_euler(xi, 0.0, 1.0, 4)
+        >>> float(th[-1])                     # h (0 + 1/4 + 1/2 + 3/4): a left Riemann sum
+        0.375
+    """
+    where = "lie_euler"
+    t = _uniform_grid(t0, t1, steps, where)
+    g0 = SE2.identity() if g0 is None else _require_single_pose(g0, where)
+    xi = _sample_body_velocity(xi_fun, t[:-1], where)
+    return (t,) + compose_increments(g0, np.diff(t)[:, None] * xi)

@@ -1,8 +1,9 @@
-r"""Configuration spaces as manifolds: charts, transition maps, embeddings, tangent vectors.
+r"""Manifolds by charts: atlases, transition maps, the torus and sphere embeddings, tangent vectors.
 
-The chapter "Configuration spaces and manifolds" (paper Sections 2, 2.1, 2.2, 2.5, 2.6) is
-computed by this module. Everything is vectorised over leading batch dimensions and
-validates its input (bad input raises an exception naming the argument).
+Paper Sections 2, 2.1, 2.2, 2.5, 2.6 (the chapter "Configuration spaces and manifolds",
+whose own demonstrations are :mod:`geomech_book.demos.manifolds`). Everything is vectorised
+over leading batch dimensions and validates its input (bad input raises an exception naming
+the argument).
 
 Charts and atlases (paper eqs. (1)-(3), Figure 1)
     A chart ``(U, phi)`` of an n-manifold ``M`` is a homeomorphism ``phi: U -> phi(U)`` from
@@ -10,28 +11,27 @@ Charts and atlases (paper eqs. (1)-(3), Figure 1)
     ``R^k`` and a :class:`Chart` maps points ``p`` (shape ``(..., k)``) to coordinates
     ``x = phi(p)`` (shape ``(..., n)``) and back. Two charts are *smoothly compatible* if
     the **transition map** ``phi_b o phi_a^{-1}`` (:func:`transition_map`) is smooth on
-    ``phi_a(U_a ∩ U_b)``; its Jacobian (:func:`transition_jacobian`) changes the
-    components of tangent vectors from one chart to the other. Charts provided:
+    ``phi_a(U_a ∩ U_b)`` (:func:`overlap`); its Jacobian (:func:`transition_jacobian`)
+    changes the components of tangent vectors from one chart to the other. Charts provided:
 
     * :class:`StereographicChart` (projection of ``S^2`` from its north or south pole): two
-      of them form an atlas of the sphere, with transition map ``w -> w / |w|^2``;
+      of them form an atlas of the sphere (:func:`sphere_atlas`), with transition map
+      ``w -> w / |w|^2``;
     * :class:`SphericalChart` (latitude and longitude about any axis);
     * :class:`TorusAngleChart` (the two angles of the torus ``T^2``, on a window of width
-      ``2 pi`` around any centre): four of them form an atlas, with transition maps that
-      shift the angles by multiples of ``2 pi``.
+      ``2 pi`` around any centre): four of them form an atlas (:func:`torus_atlas`), with
+      transition maps that shift the angles by multiples of ``2 pi``.
 
-The configuration blocks of Section 2.2 (Figures 2-3)
-    ``R^1`` (a prismatic joint), ``S^1`` (:func:`circle_point`, a revolute joint), the
-    cylinder ``R^1 x S^1`` (:func:`cylinder_point`, a prismatic and a revolute joint), the
-    torus ``T^2 = S^1 x S^1`` (:func:`torus_point`, two revolute joints, e.g.
-    :class:`TwoLinkArm`) and the sphere ``S^2`` (:func:`spherical_pendulum_tip`, the
-    direction of a rod on a ball joint).
+The torus ``T^2 = S^1 x S^1`` (paper Section 2.2, Figure 3)
+    :func:`torus_point` embeds it in ``R^3``, with derivative :func:`torus_jacobian`, unit
+    normal :func:`torus_normal` and inverse :func:`torus_angles`; :func:`wrap_angle` reduces
+    angles to a window of ``S^1``.
 
 Curves, tangent vectors and the tangent bundle (Sections 2.5-2.6)
     A curve ``t -> x(t)`` in a chart has the velocity ``x'(t)`` (the components of the
     tangent vector in the basis ``d/dx^i``); pushed forward by the derivative of the
     embedding it is the ordinary velocity ``d/dt p(t)`` in ``R^k``
-    (:func:`pushforward`, :class:`TorusLine`). A point of the tangent bundle ``TQ`` is a
+    (:func:`pushforward`). A point of the tangent bundle ``TQ`` is a
     :class:`TangentVector`, with natural coordinates ``(x^1..x^n, v^1..v^n)`` and the
     projection ``pi(x, v) = x`` (:func:`bundle_projection`).
 
@@ -48,40 +48,15 @@ Example:
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
-from geomech._validate import as_array, broadcast_batch, is_real_number
-from geomech.se2 import SE2
+from geomech._validate import as_array, broadcast_batch, positive_integer, positive_number, require_instance
 
 __all__ = [
-    "Chart",
-    "StereographicChart",
-    "SphericalChart",
-    "TorusAngleChart",
-    "sphere_atlas",
-    "torus_atlas",
-    "transition_map",
-    "transition_jacobian",
-    "overlap",
-    "wrap_angle",
-    "wrap_polyline",
-    "circle_point",
-    "cylinder_point",
-    "torus_point",
-    "torus_jacobian",
-    "torus_normal",
-    "torus_angles",
-    "spherical_pendulum_tip",
-    "pan_tilt_direction",
-    "pushforward",
-    "TangentVector",
-    "bundle_projection",
-    "TorusLine",
-    "TwoLinkArm",
-    "SPHERE_ATOL",
-    "CUT_ATOL",
+    "Chart", "StereographicChart", "SphericalChart", "TorusAngleChart", "sphere_atlas", "torus_atlas",
+    "overlap", "transition_map", "transition_jacobian",
+    "wrap_angle", "torus_point", "torus_jacobian", "torus_normal", "torus_angles",
+    "pushforward", "TangentVector", "bundle_projection", "SPHERE_ATOL",
 ]
 
 #: Tolerance of the test ``| |p| - 1 | <= SPHERE_ATOL`` (and its analogue on the torus) that
@@ -90,17 +65,14 @@ SPHERE_ATOL = 1e-9
 #: Points closer than this (in angle, or in distance on the unit sphere) to the cut of a
 #: :class:`SphericalChart` or :class:`TorusAngleChart` are treated as outside its open
 #: domain: a point computed to lie *on* the cut is, after rounding, on either side of it.
-CUT_ATOL = 1e-12
+_CUT_ATOL = 1e-12
 
 
-def _positive(value, name: str, where: str) -> float:
-    if not is_real_number(value) or not math.isfinite(value) or value <= 0:
-        raise ValueError(f"{where}: argument {name!r} must be a positive finite number, got {value!r}")
-    return float(value)
-
-
-def _count(mask: np.ndarray) -> int:
-    return int(np.size(mask) - np.count_nonzero(mask))
+def _require_all(ok: np.ndarray, where: str, name: str, failing: str) -> None:
+    """Raise ``ValueError`` saying how many entries of argument ``name`` are ``failing`` (where ``ok`` is False)."""
+    if not np.all(ok):
+        bad = int(np.size(ok) - np.count_nonzero(ok))
+        raise ValueError(f"{where}: argument {name!r} has {bad} point(s) {failing}")
 
 
 def wrap_angle(theta, centre=0.0) -> np.ndarray:
@@ -122,44 +94,15 @@ def wrap_angle(theta, centre=0.0) -> np.ndarray:
     return c + np.mod(th - c + np.pi, 2 * np.pi) - np.pi
 
 
-def wrap_polyline(angles) -> np.ndarray:
-    """A polyline of angle pairs wrapped into ``[-pi, pi)^2``, with NaN rows at the jumps.
-
-    Drawing a curve of ``T^2`` in the flat square of its angle chart: where a coordinate
-    wraps around (a crossing of the cut of the chart) the line is broken instead of being
-    drawn across the square.
-
-    Args:
-        angles: shape ``(m, d)``, a sampled curve (consecutive samples closer than ``pi``).
-
-    Returns:
-        shape ``(m + j, d)``: the wrapped samples with a NaN row inserted at each of the
-        ``j`` jumps.
-
-    Example:
-        >>> wrap_polyline([[3.0, 0.0], [3.3, 0.0]]).round(3)
-        array([[ 3.   ,  0.   ],
-               [   nan,    nan],
-               [-2.983,  0.   ]])
-    """
-    a = as_array(angles, "angles", where="wrap_polyline")
-    if a.ndim != 2:
-        raise ValueError(f"wrap_polyline: argument 'angles' must have shape (m, d), got shape {a.shape}")
-    w = wrap_angle(a)
-    if len(w) < 2:
-        return w
-    jumps = np.nonzero(np.any(np.abs(np.diff(w, axis=0)) > np.pi, axis=1))[0]
-    return np.insert(w, jumps + 1, np.nan, axis=0)
-
-
 # ============================================================================ charts
 class Chart:
     r"""A chart ``(U, phi)`` of an n-manifold embedded in ``R^k`` (paper eqs. (1)-(3)).
 
-    Subclasses implement the chart map ``phi`` (:meth:`coordinates`), its inverse
-    ``phi^{-1}`` (:meth:`point`), the domain ``U`` (:meth:`contains`), the image
-    ``phi(U)`` (:meth:`in_image`) and the two derivatives. Defining identities (tested in
-    ``tests/test_manifolds.py``)::
+    The public methods validate their input and call the subclass's array implementations:
+    ``_on_manifold(p)`` and ``_contains(p)`` (masks: ``p`` on the manifold, ``p`` in ``U``),
+    ``_in_image(x)`` (``x`` in ``phi(U)``), ``_coordinates(p)`` (``phi``), ``_point(x)``
+    (``phi^{-1}``), ``_point_jacobian(x)`` and ``_coordinates_jacobian(p)``. Defining
+    identities (tested in ``tests/geomech/test_manifolds.py``)::
 
         chart.coordinates(chart.point(x)) == x             for x in phi(U)
         chart.point(chart.coordinates(p)) == p             for p in U
@@ -169,117 +112,65 @@ class Chart:
         name: a short label, e.g. ``"sigma_N"``.
         dim: ``n``, the dimension of the manifold.
         ambient_dim: ``k``, the dimension of the space it is embedded in.
+        manifold_name, domain_text: the manifold and the domain ``U`` in words, for messages.
     """
 
     name: str = "phi"
     dim: int = 0
     ambient_dim: int = 0
-
-    # -- to implement
-    def _on_manifold(self, p: np.ndarray) -> np.ndarray:
-        raise NotImplementedError
-
-    def _contains(self, p: np.ndarray) -> np.ndarray:
-        raise NotImplementedError
-
-    def _in_image(self, x: np.ndarray) -> np.ndarray:
-        raise NotImplementedError
-
-    def _coordinates(self, p: np.ndarray) -> np.ndarray:
-        raise NotImplementedError
-
-    def _point(self, x: np.ndarray) -> np.ndarray:
-        raise NotImplementedError
-
-    def _point_jacobian(self, x: np.ndarray) -> np.ndarray:
-        raise NotImplementedError
-
-    def _coordinates_jacobian(self, p: np.ndarray) -> np.ndarray:
-        raise NotImplementedError
-
     manifold_name: str = "the manifold"
     domain_text: str = "U"
 
-    # -- validated public interface
-    def _check_points(self, p, where: str, name: str = "p") -> np.ndarray:
-        arr = as_array(p, name, (self.ambient_dim,), where=where)
+    def _check_points(self, p, where: str, *, in_domain: bool = False) -> np.ndarray:
+        arr = as_array(p, "p", (self.ambient_dim,), where=where)
         on = self._on_manifold(arr)
-        if not np.all(on):
-            raise ValueError(
-                f"{where}: argument {name!r} has {_count(on)} point(s) that do not lie on "
-                f"{self.manifold_name} (tolerance {SPHERE_ATOL:g})"
-            )
+        _require_all(on, where, "p", f"that do not lie on {self.manifold_name} (tolerance {SPHERE_ATOL:g})")
+        if in_domain:
+            _require_all(self._contains(arr), where, "p", f"outside the domain U of chart {self.name!r} ({self.domain_text})")
         return arr
 
-    def _check_coords(self, x, where: str, name: str = "x") -> np.ndarray:
-        arr = as_array(x, name, (self.dim,), where=where)
+    def _check_coords(self, x, where: str) -> np.ndarray:
+        arr = as_array(x, "x", (self.dim,), where=where)
         inside = self._in_image(arr)
-        if not np.all(inside):
-            raise ValueError(
-                f"{where}: argument {name!r} has {_count(inside)} point(s) outside the image "
-                f"phi(U) of chart {self.name!r}"
-            )
+        _require_all(inside, where, "x", f"outside the image phi(U) of chart {self.name!r}")
         return arr
+
+    def _where(self, method: str) -> str:
+        return f"{type(self).__name__}.{method}"
 
     def contains(self, p) -> np.ndarray:
         """Whether each point ``p`` (shape ``(..., k)``, on the manifold) lies in ``U``."""
-        arr = self._check_points(p, f"{type(self).__name__}.contains")
-        return self._contains(arr)
+        return self._contains(self._check_points(p, self._where("contains")))
 
     def in_image(self, x) -> np.ndarray:
         """Whether each coordinate tuple ``x`` (shape ``(..., n)``) lies in ``phi(U)``."""
-        arr = as_array(x, "x", (self.dim,), where=f"{type(self).__name__}.in_image")
-        return self._in_image(arr)
+        return self._in_image(as_array(x, "x", (self.dim,), where=self._where("in_image")))
 
     def coordinates(self, p) -> np.ndarray:
-        """The coordinates ``x = phi(p)`` of points of ``U`` (paper eq. (3)).
-
-        Args:
-            p: points of the manifold, shape ``(..., k)``, all in the domain ``U``.
-
-        Returns:
-            shape ``(..., n)``.
+        """The coordinates ``x = phi(p)``, shape ``(..., n)``, of points ``p`` of ``U`` (paper eq. (3)).
 
         Raises:
-            ValueError: if a point is not on the manifold or not in ``U``.
+            ValueError: if a point (shape ``(..., k)``) is not on the manifold or not in ``U``.
         """
-        where = f"{type(self).__name__}.coordinates"
-        arr = self._check_points(p, where)
-        inside = self._contains(arr)
-        if not np.all(inside):
-            raise ValueError(
-                f"{where}: argument 'p' has {_count(inside)} point(s) outside the domain U of "
-                f"chart {self.name!r} ({self.domain_text})"
-            )
-        return self._coordinates(arr)
+        return self._coordinates(self._check_points(p, self._where("coordinates"), in_domain=True))
 
     def point(self, x) -> np.ndarray:
-        """The point ``p = phi^{-1}(x)`` with coordinates ``x`` (shape ``(..., n)``).
-
-        Returns:
-            shape ``(..., k)``.
+        """The point ``p = phi^{-1}(x)``, shape ``(..., k)``, with coordinates ``x`` (shape ``(..., n)``).
 
         Raises:
             ValueError: if a coordinate tuple is outside ``phi(U)``.
         """
-        return self._point(self._check_coords(x, f"{type(self).__name__}.point"))
+        return self._point(self._check_coords(x, self._where("point")))
 
     def point_jacobian(self, x) -> np.ndarray:
         """``D(phi^{-1})(x)``, shape ``(..., k, n)``: column ``i`` is the coordinate vector
         ``d/dx^i`` at ``phi^{-1}(x)``, drawn in ``R^k`` (a basis of the tangent space)."""
-        return self._point_jacobian(self._check_coords(x, f"{type(self).__name__}.point_jacobian"))
+        return self._point_jacobian(self._check_coords(x, self._where("point_jacobian")))
 
     def coordinates_jacobian(self, p) -> np.ndarray:
         """``D phi(p)``, shape ``(..., n, k)``, of the chart's smooth extension to a
         neighbourhood of ``U`` in ``R^k`` (only its action on tangent vectors matters)."""
-        where = f"{type(self).__name__}.coordinates_jacobian"
-        arr = self._check_points(p, where)
-        inside = self._contains(arr)
-        if not np.all(inside):
-            raise ValueError(
-                f"{where}: argument 'p' has {_count(inside)} point(s) outside the domain U of "
-                f"chart {self.name!r} ({self.domain_text})"
-            )
+        arr = self._check_points(p, self._where("coordinates_jacobian"), in_domain=True)
         return self._coordinates_jacobian(arr)
 
     def __repr__(self) -> str:
@@ -426,7 +317,7 @@ class SphericalChart(Chart):
 
     def _contains(self, p):
         q = self._local(p)
-        return ~((np.abs(q[..., 1]) <= CUT_ATOL) & (q[..., 0] <= CUT_ATOL))
+        return ~((np.abs(q[..., 1]) <= _CUT_ATOL) & (q[..., 0] <= _CUT_ATOL))
 
     def _in_image(self, x):
         return (np.abs(x[..., 0]) < np.pi / 2) & (np.abs(x[..., 1]) < np.pi)
@@ -474,8 +365,8 @@ def sphere_atlas() -> tuple:
 
 # ---------------------------------------------------------------------------- the torus
 def _check_radii(major, minor, where: str) -> tuple:
-    R = _positive(major, "major", where)
-    r = _positive(minor, "minor", where)
+    R = positive_number(major, "major", where=where)
+    r = positive_number(minor, "minor", where=where)
     if not r < R:
         raise ValueError(
             f"{where}: the torus needs minor < major (a ring torus), got major={R:g}, minor={r:g}"
@@ -547,6 +438,11 @@ def _on_torus(p: np.ndarray, R: float, r: float) -> np.ndarray:
     return (np.abs(np.hypot(rho - R, p[..., 2]) - r) <= SPHERE_ATOL * max(1.0, R)) & (rho > 0)
 
 
+def _angles_on_torus(p: np.ndarray, R: float) -> np.ndarray:
+    rho = np.hypot(p[..., 0], p[..., 1])
+    return np.stack([np.arctan2(p[..., 1], p[..., 0]), np.arctan2(p[..., 2], rho - R)], axis=-1)
+
+
 def torus_angles(p, major: float = 2.0, minor: float = 1.0) -> np.ndarray:
     """The angles ``(theta_1, theta_2)`` in ``[-pi, pi]`` of points ``p`` of the torus.
 
@@ -558,12 +454,8 @@ def torus_angles(p, major: float = 2.0, minor: float = 1.0) -> np.ndarray:
     where = "torus_angles"
     R, r = _check_radii(major, minor, where)
     a = as_array(p, "p", (3,), where=where)
-    on = _on_torus(a, R, r)
-    if not np.all(on):
-        raise ValueError(f"{where}: argument 'p' has {_count(on)} point(s) that do not lie on the torus "
-                         f"(major={R:g}, minor={r:g})")
-    rho = np.hypot(a[..., 0], a[..., 1])
-    return np.stack([np.arctan2(a[..., 1], a[..., 0]), np.arctan2(a[..., 2], rho - R)], axis=-1)
+    _require_all(_on_torus(a, R, r), where, "p", f"that do not lie on the torus (major={R:g}, minor={r:g})")
+    return _angles_on_torus(a, R)
 
 
 class TorusAngleChart(Chart):
@@ -598,16 +490,12 @@ class TorusAngleChart(Chart):
     def _on_manifold(self, p):
         return _on_torus(p, self.major, self.minor)
 
-    def _raw(self, p):
-        rho = np.hypot(p[..., 0], p[..., 1])
-        return np.stack([np.arctan2(p[..., 1], p[..., 0]), np.arctan2(p[..., 2], rho - self.major)], axis=-1)
-
     def _coordinates(self, p):
-        return wrap_angle(self._raw(p), self.centre)
+        return wrap_angle(_angles_on_torus(p, self.major), self.centre)
 
     def _contains(self, p):
         x = self._coordinates(p)  # in [c - pi, c + pi)
-        return np.all((x > self.centre - np.pi + CUT_ATOL) & (x < self.centre + np.pi - CUT_ATOL), axis=-1)
+        return np.all((x > self.centre - np.pi + _CUT_ATOL) & (x < self.centre + np.pi - _CUT_ATOL), axis=-1)
 
     def _in_image(self, x):
         return np.all(np.abs(x - self.centre) < np.pi, axis=-1)
@@ -643,15 +531,9 @@ def torus_atlas(major: float = 2.0, minor: float = 1.0) -> tuple:
 
 
 # ---------------------------------------------------------------------- transition maps
-def _check_chart(chart, name: str, where: str) -> Chart:
-    if not isinstance(chart, Chart):
-        raise TypeError(f"{where}: argument {name!r} must be a Chart, got {type(chart).__name__}")
-    return chart
-
-
 def _check_pair(chart_a, chart_b, where: str):
-    _check_chart(chart_a, "chart_a", where)
-    _check_chart(chart_b, "chart_b", where)
+    require_instance(chart_a, Chart, "chart_a", where=where)
+    require_instance(chart_b, Chart, "chart_b", where=where)
     if (chart_a.dim, chart_a.ambient_dim) != (chart_b.dim, chart_b.ambient_dim) or \
             chart_a.manifold_name != chart_b.manifold_name:
         raise ValueError(f"{where}: charts {chart_a.name!r} and {chart_b.name!r} are charts of different manifolds")
@@ -673,11 +555,7 @@ def _overlap_points(chart_a, chart_b, x, where):
     arr = chart_a._check_coords(x, where)
     p = chart_a._point(arr)
     inside = chart_b._contains(p)
-    if not np.all(inside):
-        raise ValueError(
-            f"{where}: argument 'x' has {_count(inside)} point(s) outside the overlap "
-            f"phi_a(U_a ∩ U_b) of charts {chart_a.name!r} and {chart_b.name!r}"
-        )
+    _require_all(inside, where, "x", f"outside the overlap phi_a(U_a ∩ U_b) of charts {chart_a.name!r} and {chart_b.name!r}")
     return arr, p
 
 
@@ -730,78 +608,6 @@ def transition_jacobian(chart_a: Chart, chart_b: Chart, x) -> np.ndarray:
     return chart_b._coordinates_jacobian(p) @ chart_a._point_jacobian(arr)
 
 
-# ------------------------------------------------------------------ the other blocks
-def circle_point(theta, radius: float = 1.0) -> np.ndarray:
-    """The point ``radius (cos theta, sin theta)`` of the circle ``S^1``, shape ``(..., 2)``.
-
-    The configuration space of a revolute joint that turns all the way round (paper
-    Section 2.2, Figure 2(b)).
-    """
-    where = "circle_point"
-    r = _positive(radius, "radius", where)
-    th = as_array(theta, "theta", where=where)
-    return r * np.stack([np.cos(th), np.sin(th)], axis=-1)
-
-
-def cylinder_point(q, radius: float = 1.0) -> np.ndarray:
-    """The point ``(radius cos theta, radius sin theta, s)`` of the cylinder ``R^1 x S^1``.
-
-    Args:
-        q: ``(s, theta)`` (a prismatic and a revolute joint), shape ``(..., 2)``.
-        radius: the cylinder's radius.
-
-    Returns:
-        shape ``(..., 3)``.
-    """
-    where = "cylinder_point"
-    r = _positive(radius, "radius", where)
-    a = as_array(q, "q", (2,), where=where)
-    s, th = a[..., 0], a[..., 1]
-    return np.stack([r * np.cos(th), r * np.sin(th), s], axis=-1)
-
-
-def pan_tilt_direction(q) -> np.ndarray:
-    r"""The unit vector of a pan-tilt head: pan ``theta_1`` about ``z``, then tilt ``theta_2``.
-
-    ``(cos theta_2 cos theta_1, cos theta_2 sin theta_1, sin theta_2)``: a map from the
-    torus of the two joint angles **onto** ``S^2`` that is not a chart: every point of
-    ``S^2`` is reached twice (``(theta_1, theta_2)`` and ``(theta_1 + pi, pi - theta_2)``)
-    and at the poles, ``theta_2 = ±pi/2``, its Jacobian drops rank (gimbal lock).
-
-    Args:
-        q: ``(theta_1, theta_2)``, shape ``(..., 2)``.
-
-    Returns:
-        shape ``(..., 3)``.
-    """
-    a = as_array(q, "q", (2,), where="pan_tilt_direction")
-    t1, t2 = a[..., 0], a[..., 1]
-    return np.stack([np.cos(t2) * np.cos(t1), np.cos(t2) * np.sin(t1), np.sin(t2)], axis=-1)
-
-
-def spherical_pendulum_tip(direction, length: float = 1.0) -> np.ndarray:
-    """The tip ``length * u`` of a rod on a ball joint at the origin pointing along ``u in S^2``.
-
-    The direction of an axisymmetric rod on a ball joint is a point of ``S^2`` (paper
-    Figure 3(b)); the full orientation of a rigid body on a ball joint is in ``SO(3)``, a
-    3-manifold.
-
-    Args:
-        direction: unit vectors, shape ``(..., 3)``.
-        length: the rod's length.
-
-    Raises:
-        ValueError: if a direction is not a unit vector.
-    """
-    where = "spherical_pendulum_tip"
-    L = _positive(length, "length", where)
-    u = as_array(direction, "direction", (3,), where=where)
-    ok = _unit_sphere(u)
-    if not np.all(ok):
-        raise ValueError(f"{where}: argument 'direction' has {_count(ok)} vector(s) that are not unit vectors")
-    return L * u
-
-
 # ------------------------------------------------------------ tangent vectors, TQ
 def pushforward(jacobian, v) -> np.ndarray:
     r"""The tangent vector with chart components ``v`` drawn in ``R^k``: ``J v``.
@@ -839,9 +645,8 @@ def bundle_projection(w, dim: int) -> np.ndarray:
         >>> bundle_projection([0.1, 0.2, 3.0, 4.0], 2)
         array([0.1, 0.2])
     """
-    if not isinstance(dim, (int, np.integer)) or isinstance(dim, bool) or dim < 1:
-        raise ValueError(f"bundle_projection: argument 'dim' must be a positive integer, got {dim!r}")
-    a = as_array(w, "w", (2 * int(dim),), where="bundle_projection")
+    dim = positive_integer(dim, "dim", where="bundle_projection")
+    a = as_array(w, "w", (2 * dim,), where="bundle_projection")
     return a[..., :dim].copy()
 
 
@@ -869,7 +674,7 @@ class TangentVector:
 
     def __init__(self, chart: Chart, x, v):
         where = "TangentVector"
-        self.chart = _check_chart(chart, "chart", where)
+        self.chart = require_instance(chart, Chart, "chart", where=where)
         xx = chart._check_coords(x, where)
         vv = as_array(v, "v", (chart.dim,), where=where)
         shape = broadcast_batch({"x": xx.shape[:-1], "v": vv.shape[:-1]}, where=where)
@@ -903,130 +708,3 @@ class TangentVector:
 
     def __repr__(self) -> str:
         return f"TangentVector(chart={self.chart.name!r}, x={np.round(self.x, 6).tolist()}, v={np.round(self.v, 6).tolist()})"
-
-
-class TorusLine:
-    r"""The closed curve ``x(t) = x_0 + t (p, q)`` of ``T^2``, ``t in [0, 2 pi]``, with winding numbers ``(p, q)``.
-
-    In the angle chart it is a straight line of slope ``q / p``; on the embedded torus it
-    winds ``p`` times around the central axis and ``q`` times around the tube (a torus knot
-    when ``p`` and ``q`` are coprime). Its tangent vector at ``t`` has the constant chart
-    components ``(p, q)`` and is drawn in ``R^3`` as ``DE(x(t)) (p, q)``
-    (:func:`pushforward`). Non-integer ``p, q`` are allowed: the curve is then not closed
-    on ``[0, 2 pi]``.
-
-    Args:
-        winding: ``(p, q)``.
-        start: ``x_0``.
-        major, minor: radii of the embedded torus.
-
-    Example:
-        >>> line = TorusLine((1, 2))
-        >>> line.coordinates(np.pi / 2)
-        array([1.57079633, 3.14159265])
-        >>> np.round(line.tangent(0.0), 12)      # DE(0, 0) (1, 2)
-        array([0., 3., 2.])
-    """
-
-    def __init__(self, winding=(1.0, 1.0), start=(0.0, 0.0), major: float = 2.0, minor: float = 1.0):
-        where = "TorusLine"
-        self.winding = as_array(winding, "winding", (2,), where=where).copy()
-        self.start = as_array(start, "start", (2,), where=where).copy()
-        if self.winding.shape != (2,) or self.start.shape != (2,):
-            raise ValueError(f"{where}: arguments 'winding' and 'start' must have shape (2,)")
-        self.major, self.minor = _check_radii(major, minor, where)
-
-    def coordinates(self, t) -> np.ndarray:
-        """``x(t)`` (not wrapped), shape ``(..., 2)`` for ``t`` of shape ``(...)``."""
-        tt = as_array(t, "t", where="TorusLine.coordinates")
-        return self.start + tt[..., None] * self.winding
-
-    def velocity(self, t) -> np.ndarray:
-        """``x'(t) = (p, q)``: the tangent vector's components in the basis ``d/dtheta_i``."""
-        tt = as_array(t, "t", where="TorusLine.velocity")
-        return np.broadcast_to(self.winding, tt.shape + (2,)).copy()
-
-    def point(self, t) -> np.ndarray:
-        """``E(x(t))`` in ``R^3``."""
-        return torus_point(self.coordinates(t), self.major, self.minor)
-
-    def tangent(self, t) -> np.ndarray:
-        """``d/dt E(x(t)) = DE(x(t)) x'(t)`` in ``R^3``, tangent to the torus."""
-        return pushforward(torus_jacobian(self.coordinates(t), self.major, self.minor), self.velocity(t))
-
-    def tangent_vector(self, t, chart: TorusAngleChart | None = None) -> TangentVector:
-        """The point ``(x(t), x'(t))`` of ``TT^2`` in an angle chart (default: centred at ``x(t)``)."""
-        x = self.coordinates(t)
-        if chart is None:
-            if x.ndim != 1:
-                raise ValueError("TorusLine.tangent_vector: give a chart for a batch of times")
-            chart = TorusAngleChart(x, self.major, self.minor)
-        return TangentVector(chart, wrap_angle(x, chart.centre), self.velocity(t))
-
-
-# ------------------------------------------------------------------------ the arm
-class TwoLinkArm:
-    r"""A planar arm of two links on revolute joints: its configuration space is ``T^2``.
-
-    Joint 1 at the world origin turns link 1 (length ``l1``) by ``theta_1`` from the world
-    ``x`` axis; joint 2 at the end of link 1 turns link 2 (length ``l2``) by ``theta_2``
-    relative to link 1. With ``R(a)`` a rotation and ``T(l)`` a translation along ``x``::
-
-        g_world_link1 = R(theta_1)
-        g_world_link2 = g_world_link1 T(l1) R(theta_2)
-        tip           = g_world_link2 (l2, 0)
-
-    so ``tip = l1 (cos theta_1, sin theta_1) + l2 (cos(theta_1 + theta_2), sin(theta_1 + theta_2))``.
-    Each angle and the same angle plus ``2 pi`` give the same arm, so the configurations are
-    the points of ``S^1 x S^1 = T^2`` (paper Section 2.2, Figure 3(b)).
-
-    Args:
-        l1, l2: link lengths (positive).
-
-    Example:
-        >>> arm = TwoLinkArm(1.0, 0.5)
-        >>> np.round(arm.tip([np.pi / 2, -np.pi / 2]), 12)
-        array([0.5, 1. ])
-    """
-
-    def __init__(self, l1: float = 1.0, l2: float = 0.7):
-        self.l1 = _positive(l1, "l1", "TwoLinkArm")
-        self.l2 = _positive(l2, "l2", "TwoLinkArm")
-
-    def _q(self, q, where):
-        return as_array(q, "q", (2,), where=f"TwoLinkArm.{where}")
-
-    def frames(self, q) -> dict:
-        """``{"g_world_link1": SE2, "g_world_link2": SE2}`` for joint angles ``q`` (shape ``(..., 2)``)."""
-        a = self._q(q, "frames")
-        zero = np.zeros(a.shape[:-1])
-        g1 = SE2.from_xy_theta(zero, zero, a[..., 0])
-        g2 = g1 @ SE2.from_xy_theta(zero + self.l1, zero, a[..., 1])
-        return {"g_world_link1": g1, "g_world_link2": g2}
-
-    def joint_positions(self, q) -> np.ndarray:
-        """The base, the elbow and the tip, shape ``(..., 3, 2)``."""
-        a = self._q(q, "joint_positions")
-        f = self.frames(a)
-        base = f["g_world_link1"].translation()
-        elbow = f["g_world_link2"].translation()
-        tip = f["g_world_link2"] @ np.broadcast_to([self.l2, 0.0], a.shape[:-1] + (2,))
-        return np.stack([base, elbow, tip], axis=-2)
-
-    def tip(self, q) -> np.ndarray:
-        """The tip position, shape ``(..., 2)``."""
-        return self.joint_positions(q)[..., 2, :]
-
-    def tip_jacobian(self, q) -> np.ndarray:
-        """``d tip / d q``, shape ``(..., 2, 2)``; singular iff ``sin theta_2 = 0`` (arm straight or folded)."""
-        a = self._q(q, "tip_jacobian")
-        t1, t12 = a[..., 0], a[..., 0] + a[..., 1]
-        J = np.empty(a.shape[:-1] + (2, 2))
-        J[..., 0, 0] = -self.l1 * np.sin(t1) - self.l2 * np.sin(t12)
-        J[..., 1, 0] = self.l1 * np.cos(t1) + self.l2 * np.cos(t12)
-        J[..., 0, 1] = -self.l2 * np.sin(t12)
-        J[..., 1, 1] = self.l2 * np.cos(t12)
-        return J
-
-    def __repr__(self) -> str:
-        return f"TwoLinkArm(l1={self.l1:g}, l2={self.l2:g})"

@@ -1,53 +1,37 @@
-r"""Velocities and lifted actions on SE(2) in ``(x, y, theta)`` coordinates (paper Sections 2.7-2.10).
+r"""Velocities on SE(2): lifted actions, body and spatial velocity, transport, rigid velocity fields.
 
-A velocity at a pose ``g`` is written in coordinates as ``g_dot = (x_dot, y_dot, theta_dot)``
-(the "world velocity" of the paper). The lifted actions are the Jacobians of the left and
-right actions in these coordinates:
+Poses are :class:`~geomech.se2.SE2` elements ``g = (x, y, theta)`` (any batch shape); a velocity
+at ``g`` is written in coordinates as ``g_dot = (x_dot, y_dot, theta_dot)`` (paper Sections
+2.7-2.10). Matrices have shape ``(..., 3, 3)``, velocities ``(..., 3)``, points ``(..., 2)``;
+batches broadcast like numpy, and bad input raises an exception naming the argument.
 
-* ``TgLh(g, h) = d(h g)/dg`` (paper eqs. (24), (50)-(51)) carries ``g_dot`` at ``g`` to the
-  velocity of ``h g``; it preserves the body velocity ``g^-1 g_dot``.
-* ``TgRh(g, h) = d(g h)/dg`` (paper eqs. (25), (83)-(84)) carries ``g_dot`` at ``g`` to the
-  velocity of ``g h``; it preserves the spatial velocity ``g_dot g^-1``.
+Lifted actions (paper eqs. (24)-(25), (50)-(51), (83)-(84))
+    ``TgLh(g, h) = d(h g)/dg`` carries ``g_dot`` at ``g`` to the velocity of ``h g`` and
+    preserves the body velocity ``g^-1 g_dot``; ``TgRh(g, h) = d(g h)/dg`` carries it to the
+    velocity of ``g h`` and preserves the spatial velocity ``g_dot g^-1``. From them:
+    ``TeLg(g)`` (body velocity to ``g_dot``, eq. (66)), ``TgLginv(g)`` (its inverse, eq.
+    (65)), ``TeRg(g)`` (spatial velocity to ``g_dot``, eq. (81)), ``TgRginv(g)`` (its
+    inverse, eq. (80)), and ``Ad_g = TgRginv(g) @ TeLg(g)`` (eq. (87)).
+    :func:`transport` moves a body and its velocity by ``L_h`` or ``R_h``.
 
-From them: ``TeLg(g)`` (body velocity to ``g_dot``, paper eq. (66)), ``TgLginv(g)`` (its
-inverse, eq. (65)), ``TeRg(g)`` (spatial velocity to ``g_dot``, eq. (81)), ``TgRginv(g)``
-(its inverse, eq. (80)), and ``Ad_g = TgRginv(g) @ TeLg(g)`` (paper eq. (87)).
+The velocity field of a moving rigid body (paper eqs. (31), (37), (87), (92)-(95))
+    A body at pose ``g`` with body velocity ``xi_b = (v_x, v_y, omega)`` moves the body
+    point at the world position ``p`` with the world velocity
 
-Every function takes ``SE2`` arguments (any batch shape) and returns arrays of shape
-``(..., 3, 3)``; velocities have shape ``(..., 3)``.
+    .. math::
 
-The same module holds the velocity field of a moving rigid body and its instantaneous
-centre of rotation, and the transport of a moving body by ``L_h`` or ``R_h``:
+        v(p) = \omega\, J (p - o) + R(\theta)\,(v_x, v_y)^\mathsf{T}
+             = \omega\, J p + (v^s_x, v^s_y)^\mathsf{T},
+        \qquad J = \begin{bmatrix} 0 & -1 \\ 1 & 0 \end{bmatrix},
 
-A rigid body at pose ``g = (x, y, theta)`` moving with body velocity
-``xi_b = (v_x, v_y, omega)`` (paper eqs. (31), (37)) moves every one of its points. The body
-point that is at the world position ``p`` at this instant has the world velocity
+    where ``o = (x, y)`` and ``xi_s = Ad_g xi_b = (v^s_x, v^s_y, omega)`` is the spatial
+    velocity: ``(v^s_x, v^s_y) = v(0)`` is the velocity of the body point passing through the
+    world origin. Where ``omega != 0`` the field vanishes at one point, the **instantaneous
+    centre of rotation** ``c = J (v^s_x, v^s_y) / omega``, and ``v(p) = omega J (p - c)``; a
+    pure translation has no centre.
 
-.. math::
-
-    v(p) = \omega\, J (p - o) + R(\theta)\,(v_x, v_y)^\mathsf{T},
-    \qquad J = \begin{bmatrix} 0 & -1 \\ 1 & 0 \end{bmatrix},
-
-where ``o = (x, y)`` is the body frame's origin and ``J q`` is ``q`` turned by +90 degrees
-(the planar cross product ``omega x q``). Written with the spatial velocity
-``xi_s = Ad_g xi_b = (v^s_x, v^s_y, omega)`` (paper eqs. (87), (92)-(95)) the same field is
-
-.. math::
-
-    v(p) = \omega\, J p + (v^s_x, v^s_y)^\mathsf{T},
-    \qquad \text{i.e.} \qquad
-    \begin{bmatrix} v(p) \\ 0 \end{bmatrix} = \hat\xi_s \begin{bmatrix} p \\ 1 \end{bmatrix},
-
-so ``(v^s_x, v^s_y) = v(0)`` is the velocity of the (imaginary) body point passing through
-the world origin (the paper's definition of the spatial velocity, Sections 2.9-2.10). Where
-``omega != 0`` the field vanishes at exactly one point, the **instantaneous centre of
-rotation** ``c = J (v^s_x, v^s_y) / omega = o + J R(theta) (v_x, v_y) / omega``, and the body
-turns about it: ``v(p) = omega J (p - c)``. A pure translation (``omega = 0``) has no centre
-(it is "at infinity").
-
-Every function broadcasts over batches like numpy, validates its input, and is tested in
-``tests/test_rigid_velocity.py`` against finite differences of ``g exp(t xi_b)`` acting on
-body points and against the sympy derivation of :mod:`geomech.symbolic.adjoint`.
+Tested against finite differences of curves ``g exp(t xi_b)`` and against the sympy
+derivations of :mod:`geomech.symbolic`.
 
 Example:
     >>> import numpy as np
@@ -66,36 +50,21 @@ from __future__ import annotations
 
 import numpy as np
 
-from geomech._validate import as_array, broadcast_batch
+from geomech._validate import as_array, broadcast_batch, require_se2, tolerance
 from geomech.se2 import SE2
 
 __all__ = [
-    "TgLh",
-    "TgRh",
-    "TeLg",
-    "TgLginv",
-    "TeRg",
-    "TgRginv",
-    "adjoint_from_lifted_actions",
-    "body_velocity",
-    "spatial_velocity",
-    "g_dot_from_body",
-    "g_dot_from_spatial",
-    "transport",
-    "velocity_field",
-    "body_point_velocity",
-    "origin_point_velocity",
-    "instantaneous_centre",
+    "TgLh", "TgRh", "TeLg", "TgLginv", "TeRg", "TgRginv", "adjoint_from_lifted_actions",
+    "body_velocity", "spatial_velocity", "g_dot_from_body", "g_dot_from_spatial", "SIDES", "transport",
+    "velocity_field", "body_point_velocity", "origin_point_velocity", "instantaneous_centre",
 ]
 
-
-def _need_se2(g, name: str, where: str) -> SE2:
-    if not isinstance(g, SE2):
-        raise TypeError(f"{where}: argument {name!r} must be an SE2, got {type(g).__name__}")
-    return g
+#: The two ways :func:`transport` moves a velocity: by the left or by the right action.
+SIDES = ("left", "right")
 
 
 def _rotation_block(c: np.ndarray, s: np.ndarray) -> np.ndarray:
+    """``[[c, -s, 0], [s, c, 0], [0, 0, 1]]``."""
     m = np.zeros(np.shape(c) + (3, 3))
     m[..., 0, 0] = c
     m[..., 0, 1] = -s
@@ -116,6 +85,28 @@ def _shear_block(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return m
 
 
+def _matvec(matrix: np.ndarray, vector: np.ndarray) -> np.ndarray:
+    return np.einsum("...ij,...j->...i", matrix, vector)
+
+
+def _checked(where: str, g, arrays: dict, **poses) -> list:
+    """Check the pose ``g``, the arrays (``name: (value, trailing shape)``) and further ``poses``.
+
+    Returns the arrays as float arrays, in order, after checking that all batches broadcast.
+    """
+    batches = {"g": require_se2(g, "g", where=where).batch_shape}
+    for name, pose in poses.items():
+        require_se2(pose, name, where=where)
+    out = []
+    for name, (value, shape) in arrays.items():
+        out.append(as_array(value, name, shape, where=where))
+        batches[name] = out[-1].shape[: out[-1].ndim - len(shape)]
+    batches.update((name, pose.batch_shape) for name, pose in poses.items())
+    broadcast_batch(batches, where=where)
+    return out
+
+
+# ------------------------------------------------------------------ the lifted actions
 def TgLh(g: SE2, h: SE2) -> np.ndarray:
     r"""The left-lifted action ``T_g L_h = d(h g)/dg`` in ``(x, y, theta)`` coordinates.
 
@@ -136,9 +127,8 @@ def TgLh(g: SE2, h: SE2) -> np.ndarray:
     Returns:
         shape ``broadcast(B1, B2) + (3, 3)``.
     """
-    _need_se2(g, "g", "TgLh")
-    _need_se2(h, "h", "TgLh")
-    shape = broadcast_batch({"g": g.batch_shape, "h": h.batch_shape}, where="TgLh")
+    _checked("TgLh", g, {}, h=h)
+    shape = np.broadcast_shapes(g.batch_shape, h.batch_shape)
     c = np.broadcast_to(h.parameters[..., 0], shape)
     s = np.broadcast_to(h.parameters[..., 1], shape)
     return _rotation_block(c, s)
@@ -155,17 +145,9 @@ def TgRh(g: SE2, h: SE2) -> np.ndarray:
 
     Defining identity: if ``g(t)`` has coordinate velocity ``g_dot``, then ``g(t) @ h`` has
     coordinate velocity ``TgRh(g, h) @ g_dot``, and both have the same spatial velocity.
-
-    Args:
-        g: the pose the velocity is attached to (batch ``B1``).
-        h: the acting element (batch ``B2``); batches broadcast.
-
-    Returns:
-        shape ``broadcast(B1, B2) + (3, 3)``.
+    Arguments and shapes as in :func:`TgLh`.
     """
-    _need_se2(g, "g", "TgRh")
-    _need_se2(h, "h", "TgRh")
-    broadcast_batch({"g": g.batch_shape, "h": h.batch_shape}, where="TgRh")
+    _checked("TgRh", g, {}, h=h)
     c, s = g.parameters[..., 0], g.parameters[..., 1]
     u, v = h.parameters[..., 2], h.parameters[..., 3]
     return _shear_block(-(u * s + v * c), u * c - v * s)
@@ -176,7 +158,7 @@ def TeLg(g: SE2) -> np.ndarray:
 
     Equals ``TgLh(SE2.identity(), g)``: the rotation by ``theta`` of the linear part.
     """
-    _need_se2(g, "g", "TeLg")
+    require_se2(g, "g", where="TeLg")
     return _rotation_block(g.parameters[..., 0], g.parameters[..., 1])
 
 
@@ -185,7 +167,7 @@ def TgLginv(g: SE2) -> np.ndarray:
 
     Equals ``TgLh(g, g.inverse())`` and ``inv(TeLg(g))``.
     """
-    _need_se2(g, "g", "TgLginv")
+    require_se2(g, "g", where="TgLginv")
     return _rotation_block(g.parameters[..., 0], -g.parameters[..., 1])
 
 
@@ -194,7 +176,7 @@ def TeRg(g: SE2) -> np.ndarray:
 
     Equals ``TgRh(SE2.identity(), g)`` = ``[[1, 0, -y], [0, 1, x], [0, 0, 1]]``.
     """
-    _need_se2(g, "g", "TeRg")
+    require_se2(g, "g", where="TeRg")
     return _shear_block(-g.parameters[..., 3], g.parameters[..., 2])
 
 
@@ -204,29 +186,23 @@ def TgRginv(g: SE2) -> np.ndarray:
     Equals ``TgRh(g, g.inverse())`` = ``[[1, 0, y], [0, 1, -x], [0, 0, 1]]`` (the left factor
     of paper eq. (95)).
     """
-    _need_se2(g, "g", "TgRginv")
+    require_se2(g, "g", where="TgRginv")
     return _shear_block(g.parameters[..., 3], -g.parameters[..., 2])
 
 
 def adjoint_from_lifted_actions(g: SE2) -> np.ndarray:
     """``Ad_g`` assembled as ``TgRginv(g) @ TeLg(g)`` (paper eq. (87)).
 
-    Equal to :meth:`SE2.adjoint`; kept separate so the book and the tests can show the
+    Equal to :meth:`geomech.se2.SE2.adjoint`; kept separate so the book and the tests can show the
     factorisation of paper eq. (87) with the library's own lifted actions.
     """
-    _need_se2(g, "g", "adjoint_from_lifted_actions")
+    require_se2(g, "g", where="adjoint_from_lifted_actions")
     return TgRginv(g) @ TeLg(g)
 
 
-def _pose_and_rate(g, rate, where: str, name: str = "g_dot"):
-    _need_se2(g, "g", where)
-    rate = as_array(rate, name, (3,), where=where)
-    broadcast_batch({"g": g.batch_shape, name: rate.shape[:-1]}, where=where)
-    return rate
-
-
+# ------------------------------------------------- body, spatial and coordinate velocity
 def body_velocity(g: SE2, g_dot) -> np.ndarray:
-    r"""The body (local) velocity ``xi_b = vee(g^-1 g_dot)`` (paper eqs. (31), (37)).
+    r"""The body (local) velocity ``xi_b = vee(g^-1 g_dot) = TgLginv(g) g_dot`` (paper eqs. (31), (37), (65)).
 
     Args:
         g: the pose ``(x, y, theta)``.
@@ -240,12 +216,12 @@ def body_velocity(g: SE2, g_dot) -> np.ndarray:
         >>> np.round(body_velocity(g, [0.0, 1.0, 0.0]), 12)   # moving along +y = body +x
         array([1., 0., 0.])
     """
-    rate = _pose_and_rate(g, g_dot, "body_velocity")
-    return np.einsum("...ij,...j->...i", TgLginv(g), rate)
+    (rate,) = _checked("body_velocity", g, {"g_dot": (g_dot, (3,))})
+    return _matvec(TgLginv(g), rate)
 
 
 def spatial_velocity(g: SE2, g_dot) -> np.ndarray:
-    r"""The spatial velocity ``xi_s = vee(g_dot g^-1)`` (paper eqs. (33), (36), (80)).
+    r"""The spatial velocity ``xi_s = vee(g_dot g^-1) = TgRginv(g) g_dot`` (paper eqs. (33), (36), (80)).
 
     It is the velocity of the body point that passes through the world origin at this
     instant, expressed in world axes.
@@ -256,31 +232,26 @@ def spatial_velocity(g: SE2, g_dot) -> np.ndarray:
 
     Returns:
         shape ``(..., 3)``.
+
+    Example:
+        >>> g = SE2.from_xy_theta(0.0, -1.0, 0.0)
+        >>> np.round(spatial_velocity(g, [0.0, 0.0, 1.0]), 12)   # turning about (0, -1)
+        array([-1.,  0.,  1.])
     """
-    rate = _pose_and_rate(g, g_dot, "spatial_velocity")
-    return np.einsum("...ij,...j->...i", TgRginv(g), rate)
+    (rate,) = _checked("spatial_velocity", g, {"g_dot": (g_dot, (3,))})
+    return _matvec(TgRginv(g), rate)
 
 
 def g_dot_from_body(g: SE2, xi_b) -> np.ndarray:
-    """The coordinate velocity ``g_dot = TeLg(g) @ xi_b`` (paper eq. (66))."""
-    rate = _pose_and_rate(g, xi_b, "g_dot_from_body", "xi_b")
-    return np.einsum("...ij,...j->...i", TeLg(g), rate)
+    """The coordinate velocity ``g_dot = TeLg(g) @ xi_b`` (paper eq. (66)); inverse of :func:`body_velocity`."""
+    (xi_b,) = _checked("g_dot_from_body", g, {"xi_b": (xi_b, (3,))})
+    return _matvec(TeLg(g), xi_b)
 
 
 def g_dot_from_spatial(g: SE2, xi_s) -> np.ndarray:
-    """The coordinate velocity ``g_dot = TeRg(g) @ xi_s`` (paper eqs. (81), (86))."""
-    rate = _pose_and_rate(g, xi_s, "g_dot_from_spatial", "xi_s")
-    return np.einsum("...ij,...j->...i", TeRg(g), rate)
-
-
-#: The two ways of transporting a velocity (by the left or by the right action).
-SIDES = ("left", "right")
-
-
-def _rate(g: SE2, g_dot, where: str) -> np.ndarray:
-    rate = as_array(g_dot, "g_dot", (3,), where=where)
-    broadcast_batch({"g": g.batch_shape, "g_dot": rate.shape[:-1]}, where=where)
-    return rate
+    """The coordinate velocity ``g_dot = TeRg(g) @ xi_s`` (paper eqs. (81), (86)); inverse of :func:`spatial_velocity`."""
+    (xi_s,) = _checked("g_dot_from_spatial", g, {"xi_s": (xi_s, (3,))})
+    return _matvec(TeRg(g), xi_s)
 
 
 def transport(g: SE2, g_dot, h: SE2, side: str = "left"):
@@ -300,14 +271,13 @@ def transport(g: SE2, g_dot, h: SE2, side: str = "left"):
         g: the pose of the body (batch ``B1``).
         g_dot: its coordinate velocity ``(x_dot, y_dot, theta_dot)``, shape ``B2 + (3,)``.
         h: the acting element (batch ``B3``).
-        side: ``"left"`` or ``"right"``.
+        side: one of :data:`SIDES`, ``"left"`` or ``"right"``.
 
     Returns:
         ``(pose, velocity)``: an ``SE2`` and an array of shape ``broadcast(B1, B2, B3) + (3,)``.
 
     Raises:
-        TypeError: if ``g`` or ``h`` is not an ``SE2``.
-        ValueError: if ``side`` is not ``"left"`` or ``"right"``, or shapes do not broadcast.
+        ValueError: if ``side`` is not one of :data:`SIDES`.
 
     Example:
         >>> g = SE2.from_xy_theta(1.0, 0.0, 0.0)
@@ -316,34 +286,15 @@ def transport(g: SE2, g_dot, h: SE2, side: str = "left"):
         >>> np.round(vel, 12)                                # that point moves backwards
         array([-1.,  0.,  2.])
     """
-    where = "transport"
-    _need_se2(g, "g", where)
-    _need_se2(h, "h", where)
+    (rate,) = _checked("transport", g, {"g_dot": (g_dot, (3,))}, h=h)
     if side not in SIDES:
-        raise ValueError(f"{where}: argument 'side' must be 'left' or 'right', got {side!r}")
-    rate = _rate(g, g_dot, where)
-    broadcast_batch(
-        {"g": g.batch_shape, "g_dot": rate.shape[:-1], "h": h.batch_shape}, where=where
-    )
+        raise ValueError(f"transport: argument 'side' must be 'left' or 'right', got {side!r}")
     if side == "left":
-        pose, jac = h @ g, TgLh(g, h)
-    else:
-        pose, jac = g @ h, TgRh(g, h)
-    return pose, np.einsum("...ij,...j->...i", jac, rate)
+        return h @ g, _matvec(TgLh(g, h), rate)
+    return g @ h, _matvec(TgRh(g, h), rate)
 
 
-def _pose_and_twist(g, xi_b, where: str):
-    if not isinstance(g, SE2):
-        raise TypeError(f"{where}: argument 'g' must be an SE2, got {type(g).__name__}")
-    xi_b = as_array(xi_b, "xi_b", (3,), where=where)
-    return xi_b
-
-
-def _spatial(g: SE2, xi_b: np.ndarray) -> np.ndarray:
-    """``Ad_g xi_b`` (paper eq. (94)), batched."""
-    return np.einsum("...ij,...j->...i", g.adjoint(), xi_b)
-
-
+# ------------------------------------------------------- the rigid body's velocity field
 def velocity_field(g: SE2, xi_b, points) -> np.ndarray:
     r"""World velocity of the body points that are at the world positions ``points``.
 
@@ -361,23 +312,13 @@ def velocity_field(g: SE2, xi_b, points) -> np.ndarray:
     Returns:
         World velocities, shape ``broadcast(B1, B2, B3) + (2,)``.
 
-    Raises:
-        TypeError: if ``g`` is not an ``SE2`` or an array argument is not numeric.
-        ValueError: on a wrong trailing shape, non-finite values or batch shapes that do
-            not broadcast (the message names the argument).
-
     Example:
         >>> g = SE2.from_xy_theta(2.0, 0.0, 0.0)
         >>> np.round(velocity_field(g, [0.0, 0.0, 1.0], [3.0, 0.0]), 12)  # 1 ahead of o
         array([0., 1.])
     """
-    where = "velocity_field"
-    xi_b = _pose_and_twist(g, xi_b, where)
-    pts = as_array(points, "points", (2,), where=where)
-    broadcast_batch(
-        {"g": g.batch_shape, "xi_b": xi_b.shape[:-1], "points": pts.shape[:-1]}, where=where
-    )
-    xi_s = _spatial(g, xi_b)
+    xi_b, pts = _checked("velocity_field", g, {"xi_b": (xi_b, (3,)), "points": (points, (2,))})
+    xi_s = _matvec(g.adjoint(), xi_b)
     w = xi_s[..., 2]
     vx = xi_s[..., 0] - w * pts[..., 1]
     vy = xi_s[..., 1] + w * pts[..., 0]
@@ -404,19 +345,14 @@ def body_point_velocity(g: SE2, xi_b, points_body) -> np.ndarray:
         >>> np.round(body_point_velocity(g, [1.0, 0.0, 0.0], [0.5, 0.0]), 12)  # along world y
         array([0., 1.])
     """
-    where = "body_point_velocity"
-    xi_b = _pose_and_twist(g, xi_b, where)
-    pb = as_array(points_body, "points_body", (2,), where=where)
-    broadcast_batch(
-        {"g": g.batch_shape, "xi_b": xi_b.shape[:-1], "points_body": pb.shape[:-1]}, where=where
-    )
+    xi_b, pb = _checked("body_point_velocity", g, {"xi_b": (xi_b, (3,)), "points_body": (points_body, (2,))})
     w = xi_b[..., 2]
     local = np.stack(np.broadcast_arrays(xi_b[..., 0] - w * pb[..., 1], xi_b[..., 1] + w * pb[..., 0]), axis=-1)
-    return np.einsum("...ij,...j->...i", g.rotation_matrix(), local)
+    return _matvec(g.rotation_matrix(), local)
 
 
 def origin_point_velocity(g: SE2, xi_b) -> np.ndarray:
-    r"""The velocity of the body point passing through the world origin: ``v(0)``.
+    r"""The velocity ``v(0)`` of the body point passing through the world origin.
 
     It is the linear part ``(v^s_x, v^s_y)`` of the spatial velocity ``xi_s = Ad_g xi_b``
     (paper eqs. (80), (85), (93)-(95)), in **world** axes.
@@ -433,9 +369,8 @@ def origin_point_velocity(g: SE2, xi_b) -> np.ndarray:
         >>> np.round(origin_point_velocity(g, [0.0, 0.0, 1.0]), 12)
         array([-1.,  0.])
     """
-    xi_b = _pose_and_twist(g, xi_b, "origin_point_velocity")
-    broadcast_batch({"g": g.batch_shape, "xi_b": xi_b.shape[:-1]}, where="origin_point_velocity")
-    return _spatial(g, xi_b)[..., :2]
+    (xi_b,) = _checked("origin_point_velocity", g, {"xi_b": (xi_b, (3,))})
+    return _matvec(g.adjoint(), xi_b)[..., :2]
 
 
 def instantaneous_centre(g: SE2, xi_b, atol: float = 1e-12):
@@ -455,9 +390,6 @@ def instantaneous_centre(g: SE2, xi_b, atol: float = 1e-12):
         ``|omega| <= atol``. For a batch: an array of shape ``broadcast(B1, B2) + (2,)``
         whose rows are ``NaN`` where ``|omega| <= atol`` (test with ``np.isnan``).
 
-    Raises:
-        TypeError, ValueError: on bad input, naming the argument.
-
     Example:
         >>> g = SE2.identity()
         >>> np.round(instantaneous_centre(g, [1.0, 0.0, 0.5]), 12)  # 2 to the left
@@ -466,12 +398,9 @@ def instantaneous_centre(g: SE2, xi_b, atol: float = 1e-12):
         True
     """
     where = "instantaneous_centre"
-    xi_b = _pose_and_twist(g, xi_b, where)
-    atol = float(as_array(atol, "atol", where=where))
-    if atol < 0:
-        raise ValueError(f"{where}: argument 'atol' must be >= 0, got {atol:g}")
-    broadcast_batch({"g": g.batch_shape, "xi_b": xi_b.shape[:-1]}, where=where)
-    xi_s = _spatial(g, xi_b)
+    (xi_b,) = _checked(where, g, {"xi_b": (xi_b, (3,))})
+    atol = tolerance(atol, "atol", where=where)
+    xi_s = _matvec(g.adjoint(), xi_b)
     w = xi_s[..., 2]
     turning = np.abs(w) > atol
     w_safe = np.where(turning, w, 1.0)

@@ -15,6 +15,7 @@ from geomech._validate import as_array
 from geomech.se2 import SE2
 
 __all__ = [
+    "pyplot",
     "grid",
     "OKABE_ITO",
     "BODY_OUTLINE",
@@ -24,6 +25,8 @@ __all__ = [
     "draw_pose",
     "decompose_translation_rotation",
     "jshtml",
+    "palette_png",
+    "use_palette_figures",
     "auto_limits",
     "arrow",
     "arc",
@@ -46,7 +49,8 @@ OKABE_ITO = {
 BODY_OUTLINE = np.array([[-0.35, -0.18], [0.2, -0.18], [0.4, 0.0], [0.2, 0.18], [-0.35, 0.18]])
 
 
-def _plt():
+def pyplot():
+    """``matplotlib.pyplot``, imported on first use (so importing the book's modules stays light)."""
     import matplotlib.pyplot as plt
 
     return plt
@@ -55,7 +59,7 @@ def _plt():
 def new_axes(ax=None, figsize=(5, 5), title=None, limits=None):
     """A square, gridded axes in world coordinates (creates a figure if ``ax`` is None)."""
     if ax is None:
-        fig, ax = _plt().subplots(figsize=figsize)
+        fig, ax = pyplot().subplots(figsize=figsize)
     ax.set_aspect("equal")
     ax.grid(True, lw=0.4, alpha=0.5)
     ax.set_xlabel("$x$ (world)")
@@ -150,27 +154,112 @@ def arc(ax, centre, radius, start_angle, sweep, n=40):
 
 _FA_LINK = re.compile(r'<link[^>]*font-awesome[^>]*>\s*', re.IGNORECASE)
 _ANIM_IMG = re.compile(r'<img id="_anim_img[0-9a-f]*"')
+_FRAME_PNG = re.compile(r'(frames\[\d+\] = "data:image/png;base64,)([^"]*)(")')
 
 
-def jshtml(anim, alt: str, default_mode: str = "once") -> str:
-    """``anim.to_jshtml()`` made fit for the offline, accessible book.
+def _check_colors(colors, where: str) -> None:
+    if isinstance(colors, bool) or not isinstance(colors, int) or not 2 <= colors <= 256:
+        raise ValueError(f"{where}: argument 'colors' must be an integer in 2..256, got {colors!r}")
+
+
+def palette_png(png: bytes, colors: int = 64) -> bytes:
+    """``png`` re-encoded as an indexed-colour PNG of at most ``colors`` colours (no dithering).
+
+    The book's figures are flat colours plus antialiased edges, so 64 colours look the
+    same and take about a third of the bytes of a full-colour PNG.
+
+    Example:
+        >>> import io
+        >>> from PIL import Image
+        >>> buf = io.BytesIO(); Image.new("RGB", (8, 8), "#0072B2").save(buf, format="png")
+        >>> Image.open(io.BytesIO(palette_png(buf.getvalue()))).mode
+        'P'
+    """
+    import io
+
+    from PIL import Image
+
+    _check_colors(colors, "palette_png")
+    image = Image.open(io.BytesIO(png)).convert("RGB")
+    indexed = image.quantize(colors, method=Image.Quantize.FASTOCTREE, dither=Image.Dither.NONE)
+    out = io.BytesIO()
+    indexed.save(out, format="png")
+    return out.getvalue()
+
+
+def use_palette_figures(colors: int = 128) -> None:
+    """Show every matplotlib figure of this notebook as a :func:`palette_png` of ``colors`` colours.
+
+    The chapters call it once in their imports cell, so that a page with its figures stays
+    light (each figure takes about a third of the bytes of matplotlib's full-colour PNG).
+    It replaces IPython's ``image/png`` formatter for ``matplotlib.figure.Figure``
+    (what the inline backend shows at the end of a cell, and what ``display(fig)`` shows)
+    by one that crops the figure to its drawn content, as the inline backend does, and
+    re-encodes it.
+
+    Args:
+        colors: colours per figure (2..256).
+
+    Outside IPython (a plain script) it changes nothing.
+
+    Raises:
+        ValueError: if ``colors`` is out of range.
+    """
+    _check_colors(colors, "use_palette_figures")
+    try:
+        from IPython import get_ipython
+    except ImportError:
+        return
+    shell = get_ipython()
+    if shell is None:
+        return
+    import io
+
+    import matplotlib
+    from matplotlib.figure import Figure
+
+    # load the backend now: the inline backend installs its own formatter when it loads
+    pyplot().switch_backend(matplotlib.get_backend())
+
+    def figure_png(fig: Figure) -> bytes:
+        buffer = io.BytesIO()
+        fig.canvas.print_figure(buffer, format="png", bbox_inches="tight", facecolor=fig.get_facecolor(), edgecolor=fig.get_edgecolor())
+        return palette_png(buffer.getvalue(), colors)
+
+    shell.display_formatter.formatters["image/png"].for_type(Figure, figure_png)
+
+
+def jshtml(anim, alt: str, default_mode: str = "once", colors: int | None = 64) -> str:
+    """``anim.to_jshtml()`` made fit for the offline, accessible and light book.
 
     Removes the player's Font Awesome CDN ``<link>`` (its buttons keep their ``fa`` icon
-    classes, which the book theme's own local Font Awesome renders) and gives the frame
-    image the alt text ``alt``, which says what the animation shows.
+    classes, which the book theme's own local Font Awesome renders), gives the frame
+    image the alt text ``alt``, which says what the animation shows, and stores every
+    frame as a :func:`palette_png` of ``colors`` colours (about a third of the size).
 
     Args:
         anim: a ``matplotlib.animation.Animation``.
         alt: alt text of the animation's image; must not be empty.
         default_mode: the player's loop mode (``"once"``, ``"loop"``, ``"reflect"``).
+        colors: colours per frame (2..256), or None to keep matplotlib's full-colour frames.
 
     Raises:
-        ValueError: if ``alt`` is empty.
+        ValueError: if ``alt`` is empty or ``colors`` is out of range.
     """
+    import base64
+
     if not isinstance(alt, str) or not alt.strip():
         raise ValueError("jshtml: argument 'alt' must be a non-empty description of the animation")
+    if colors is not None:
+        _check_colors(colors, "jshtml")
     html = anim.to_jshtml(default_mode=default_mode)
     html = _FA_LINK.sub("", html)
+    if colors is not None:
+        def indexed(m):
+            png = base64.b64decode(m.group(2).replace("\\\n", ""))
+            return m.group(1) + base64.b64encode(palette_png(png, colors)).decode("ascii") + m.group(3)
+
+        html = _FRAME_PNG.sub(indexed, html)
     escaped = alt.replace("&", "&amp;").replace('"', "&quot;").replace("<", "&lt;")
     return _ANIM_IMG.sub(lambda m: f'{m.group(0)} alt="{escaped}"', html)
 

@@ -5,8 +5,7 @@ returns ``name -> Contender``: a zero-argument callable doing the whole batch, t
 of elements it handles, and a function returning its result as homogeneous matrices or
 twists so that ``run.py`` can check that every contender computes the same thing.
 
-geomech runs twice: as it comes (batches of at least 131072 elements split over the CPUs,
-``geomech.set_num_threads``) and on one thread.
+geomech runs on the calling thread (numpy, one core).
 
 Peers (each imported only if installed; a missing one is reported, not fatal):
 
@@ -28,7 +27,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-import geomech
 from geomech import SE2, hat
 
 __all__ = ["Contender", "load_peers", "batched_contenders", "single_contenders"]
@@ -94,22 +92,6 @@ def _sm_list(sm, mats):
 
 
 # --------------------------------------------------------------------------- batched
-def _with_setting(setter, value, fn):
-    """``fn`` run with a geomech setting changed (``setter(value)`` returns the old value)."""
-
-    def call():
-        old = setter(value)
-        try:
-            return fn()
-        finally:
-            setter(old)
-
-    return call
-
-
-NUMPY_PATH = "geomech (numpy path)"
-
-
 def batched_contenders(op: str, xi: np.ndarray, g: SE2, h: SE2, peers: dict, small: dict) -> dict:
     """Contenders of one batched operation ``op`` in {"exp", "log", "compose", "adjoint"}.
 
@@ -128,13 +110,6 @@ def batched_contenders(op: str, xi: np.ndarray, g: SE2, h: SE2, peers: dict, sma
         out["geomech"] = Contender(lambda: g @ h, N, lambda: (g @ h).as_matrix())
     elif op == "adjoint":
         out["geomech"] = Contender(lambda: g.adjoint(), N, lambda: g.adjoint())
-    # the same call on one thread (geomech splits batches of >= 131072 elements over threads)
-    out["geomech (1 thread)"] = Contender(_with_setting(geomech.set_num_threads, 1, out["geomech"].fn), N,
-                                          out["geomech"].result)
-    # the same call with geomech's compiled kernels off shows what they buy
-    if geomech.compiled_kernels():
-        out[NUMPY_PATH] = Contender(_with_setting(geomech.set_compiled_kernels, False, out["geomech"].fn), N,
-                                    out["geomech"].result)
 
     # ---- jaxlie, jit, float64
     jl = peers.get("jaxlie")

@@ -15,10 +15,8 @@ Method (also written into the report):
 * Every repeat records the wall-clock time (``time.perf_counter``) and the CPU time: that of
   the calling thread (``time.thread_time``) for single-threaded contenders, that of the whole
   process (``time.process_time``) for the contenders named in ``threaded`` (jax, whose XLA
-  runtime computes on its own threads, and geomech as it comes, which splits large batches
-  over threads). The process figure overstates numpy work once jax is loaded (jax's idle
-  runtime threads use CPU time too, about 20 % of a core here), so the report judges
-  absolute figures by one-thread CPU time and speed-ups by wall time (see ``run.METHOD``).
+  runtime computes on its own threads). Every target is a ratio of wall times measured side
+  by side in one run (see ``run.METHOD``).
 """
 
 from __future__ import annotations
@@ -30,12 +28,11 @@ import platform
 import subprocess
 import sys
 import time
-import tracemalloc
 from dataclasses import dataclass, field
 
 import numpy as np
 
-__all__ = ["Sample", "interleaved", "per_call", "peak_allocation", "machine_info", "load_average"]
+__all__ = ["Sample", "interleaved", "per_call", "machine_info", "load_average"]
 
 
 @dataclass
@@ -126,24 +123,6 @@ def per_call(fn, target_seconds: float = 0.05) -> int:
     return max(1, int(target_seconds / per))
 
 
-def peak_allocation(fn) -> tuple[int, object]:
-    """Peak bytes allocated while ``fn()`` runs (tracemalloc, which numpy reports to), and its result.
-
-    The inputs already exist before the call, so the figure is what the operation itself
-    allocates: its output(s) plus its temporaries at their peak.
-    """
-    gc.collect()
-    tracemalloc.start()
-    try:
-        base = tracemalloc.get_traced_memory()[0]
-        tracemalloc.reset_peak()
-        result = fn()
-        peak = tracemalloc.get_traced_memory()[1] - base
-    finally:
-        tracemalloc.stop()
-    return int(peak), result
-
-
 def load_average() -> list:
     try:
         return [round(x, 2) for x in os.getloadavg()]
@@ -189,14 +168,6 @@ def _git_commit() -> str | None:
         return None
 
 
-def _compiled_kernels() -> dict:
-    import geomech
-    from geomech import se2
-
-    return {"in_use": geomech.compiled_kernels(),
-            "fma": bool(se2._compiled_module.FMA) if se2._compiled_module is not None else None}
-
-
 def machine_info() -> dict:
     """CPU, cores, memory, Python, numpy and its BLAS, peer versions, date, load."""
     mem = None
@@ -231,7 +202,6 @@ def machine_info() -> dict:
             m: _version(m)
             for m in ("geomech", "jax", "jaxlib", "jaxlie", "spatialmath-python", "geomstats", "matplotlib", "ipywidgets")
         },
-        "geomech_compiled_kernels": _compiled_kernels(),
         "git_commit": _git_commit(),
         "date": _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
         "load_average_start": load_average(),

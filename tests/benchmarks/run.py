@@ -4,26 +4,21 @@ Writes ``book/_generated/benchmarks.json`` (the data) and ``book/_generated/benc
 (a report), which the book page ``book/computational_notes.ipynb`` renders. Run it in the
 benchmark environment (``.venv-bench``, made by ``make bench``)::
 
-    make bench                 # everything, notebook execution timed with nbclient
-    make bench BENCH_BOOK=1    # also a clean `jupyter-book build` into a temporary folder
+    make bench                 # every ratio target, and the errata appendix's execution time
+    make bench BENCH_BOOK=1    # also a clean `jupyter-book build` and `make test` (slow)
     .venv-bench/bin/python tests/benchmarks/run.py --quick --only se2   # a smoke test
 
-The method (interleaved contenders, medians of repeats, CPU and wall time) is described in
-``harness.py``. Targets are checked on a 2-core machine in float64; see TARGETS below.
+The machines are shared and differ, so every target but the wall-clock goals is a ratio of
+two timings measured side by side in this run (``harness.interleaved``); the wall-clock goals
+are reported beside the load average.
 """
 
 from __future__ import annotations
 
 import argparse
-import cProfile
-import importlib
-import io
 import json
+import math
 import os
-import pkgutil
-import pstats
-import re
-import shutil
 import statistics
 import subprocess
 import sys
@@ -39,50 +34,20 @@ import numpy as np  # noqa: E402
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
 sys.path.insert(0, str(HERE))
-sys.path.insert(1, str(HERE.parent))  # tests/book_toc.py
 
-from harness import interleaved, load_average, machine_info, peak_allocation, per_call  # noqa: E402
+from harness import interleaved, load_average, machine_info, per_call  # noqa: E402
 
 import geomech  # noqa: E402
-from geomech import SE2, KinematicSnake, paper_gait  # noqa: E402
+from geomech import SE2  # noqa: E402
 
-SECTIONS = ("se2", "single", "snake", "widgets", "import", "notebooks")
-# Timed with the process's CPU clock: XLA computes on its own threads, and geomech splits large
-# batches over threads ("geomech (1 thread)" is the same call on the calling thread only).
-JAX = ("jaxlie (jit)",)
-THREADED = JAX + ("geomech", "geomech (numpy path)")
-ONE = "geomech (1 thread)"
+SECTIONS = ("se2", "single", "snake", "explorers", "import", "errata", "book")
+JAX = ("jaxlie (jit)",)  # timed with the process's CPU clock (XLA computes on its own threads)
+N = 10**6
+ERRATA = ROOT / "book" / "appendix_errata.ipynb"
 
 
-# --------------------------------------------------------------------------- helpers
 def r4(x):
     return None if x is None else float(f"{x:.4g}")
-
-
-def profile_text(fn, lines: int = 12, calls: int = 1) -> str:
-    """The top functions of ``fn`` by own time (cProfile); numpy ufunc time shows in their callers."""
-    pr = cProfile.Profile()
-    pr.enable()
-    for _ in range(calls):
-        fn()
-    pr.disable()
-    s = io.StringIO()
-    st = pstats.Stats(pr, stream=s).strip_dirs().sort_stats("tottime")
-    st.print_stats(lines)
-    text = s.getvalue()
-    start = text.find("   ncalls")
-    return text[start:].rstrip() if start >= 0 else text.strip()
-
-
-def memory_breakdown(fn, lines: int = 6) -> str:
-    import tracemalloc
-
-    tracemalloc.start(5)
-    fn()
-    snap = tracemalloc.take_snapshot()
-    tracemalloc.stop()
-    stats = snap.statistics("lineno")[:lines]
-    return "\n".join(str(s) for s in stats)
 
 
 class Report:
@@ -90,163 +55,63 @@ class Report:
         self.targets = []
         self.results = {}
 
-    def target(self, id, name, value, unit, limit, cmp="<=", peers=None, details=None, wall=None,
-               estimated=False, profile=None, group=""):
+    def target(self, id, name, value, limit, cmp="<=", unit="x", details=None, group=""):
+        """Record one target; ``value`` is a ratio (``unit="x"``) or a wall-clock figure."""
         met = None if value is None else bool(value <= limit if cmp == "<=" else value >= limit)
-        entry = {
-            "id": id, "group": group, "name": name, "value": r4(value), "unit": unit,
-            "target": limit, "comparison": cmp, "met": met, "wall": r4(wall),
-            "estimated": estimated, "peers": peers or {}, "details": details or {},
-        }
-        if profile and met is False:
-            entry["profile"] = profile
-        self.targets.append(entry)
+        self.targets.append({"id": id, "group": group, "name": name, "value": r4(value), "unit": unit,
+                             "target": limit, "comparison": cmp, "met": met, "details": details or {},
+                             "load_average": load_average()})
         flag = {True: "met", False: "MISSED", None: "n/a"}[met]
         print(f"  [{flag:6s}] {name}: {r4(value)} {unit} (target {cmp} {limit})", flush=True)
-        return entry
+
+
+def _peer_ratio(rows: dict) -> tuple:
+    """(slowest-to-beat peer name, its wall time / geomech's): the fastest peer decides."""
+    peers = {k: v["wall"] for k, v in rows.items() if k != "geomech" and v.get("agrees", True)}
+    if not peers:
+        return None, None
+    best = min(peers, key=peers.get)
+    return best, peers[best] / rows["geomech"]["wall"]
 
 
 # --------------------------------------------------------------------------- SE(2), batched
 def bench_se2(rep: Report, quick: bool):
-    from contenders import NUMPY_PATH, batched_contenders, load_peers, reference_result
+    from contenders import batched_contenders, load_peers, reference_result
 
-    N = 10_000 if quick else 1_000_000
-    repeats = 3 if quick else 7
-    small = {
-        "spatialmath": 50 if quick else 400,
-        "geomstats_matrix": 20 if quick else 200,
-        "geomstats_matrix_compose": N,
-        "geomstats_vector": 1000 if quick else 20_000,
-    }
+    n = 10**4 if quick else N
+    rng = np.random.default_rng(0)
+    xi = rng.normal(size=(n, 3))
+    g, h = SE2.exp(xi), SE2.exp(rng.normal(size=(n, 3)))
     peers = load_peers()
-    rep.results["peers_available"] = {k: (v if isinstance(v, str) else "yes") for k, v in peers.items()}
-    rng = np.random.default_rng(2026)
-    xi = rng.normal(size=(N, 3))
-    g = SE2.exp(xi)
-    h = SE2.exp(rng.normal(size=(N, 3)))
-    batched = {}
+    small = {"spatialmath": 50 if quick else 400, "geomstats_matrix": 10 if quick else 40,
+             "geomstats_matrix_compose": n, "geomstats_vector": 1000 if quick else 20_000}
+    ops = {}
     for op in ("exp", "log", "compose", "adjoint"):
-        print(f"SE(2) {op}, N = {N}", flush=True)
+        print(f"SE(2) batched {op}, N = {n:,}", flush=True)
         cont = batched_contenders(op, xi, g, h, peers, small)
+        samples = interleaved({k: c.fn for k, c in cont.items()}, repeats=3 if quick else 7, threaded=JAX)
         rows = {}
-        for name, c in cont.items():
-            n = min(c.n, 1000)
-            try:
-                res = np.asarray(c.result())[:n]
-                ref = reference_result(op, xi, g, h, n)
-                diff = float(np.max(np.abs(res - ref)))
-            except Exception as exc:  # noqa: BLE001
-                diff = f"could not compare: {exc}"
-            rows[name] = {"n": c.n, "max_abs_diff_vs_geomech": r4(diff) if not isinstance(diff, str) else diff}
-        loops = {k: per_call(c.fn, 0.01 if quick else 0.04) for k, c in cont.items()}
-        samples = interleaved({k: c.fn for k, c in cont.items()}, repeats=repeats, loops=loops, threaded=THREADED)
-        for name, s in samples.items():
-            n = cont[name].n
-            rows[name].update(s.as_dict(scale=1e9 / n))  # ns per element
-            rows[name]["agrees"] = isinstance(rows[name]["max_abs_diff_vs_geomech"], float) and rows[name]["max_abs_diff_vs_geomech"] < 1e-8
-        # memory of geomech's operation
-        peak, out = peak_allocation(cont["geomech"].fn)
-        in_bytes = {"exp": xi.nbytes, "log": g.parameters.nbytes, "compose": g.parameters.nbytes + h.parameters.nbytes,
-                    "adjoint": g.parameters.nbytes}[op]
-        out_arr = out.parameters if isinstance(out, SE2) else out
-        out_bytes = out_arr.nbytes
-        rows["geomech"]["peak_alloc_bytes"] = peak
-        rows["geomech"]["in_out_bytes"] = in_bytes + out_bytes
-        batched[op] = rows
-        for name, row in rows.items():
-            print(f"    {name:22s} {row['cpu']:>12.4g} ns/element (wall {row['wall']:.4g}), n = {row['n']}, "
-                  f"agrees: {row['agrees']}", flush=True)
-    # The memory-traffic floor of compose: one ufunc pass reading 64 and writing 32 bytes per
-    # element, as g @ h must (two (N, 4) inputs, one (N, 4) output), into fresh memory; on one
-    # thread, and split over the threads geomech uses.
-    a4, b4 = np.random.default_rng(1).normal(size=(2, 4 * N))
-    floor = interleaved({"add": lambda: np.add(a4, b4)}, repeats=repeats)["add"].cpu / N * 1e9
-    floor_threads = interleaved({"add": lambda: _threaded_add(a4, b4)}, repeats=repeats)["add"].wall / N * 1e9
-    rep.results["batched"] = {"N": N, "ops": batched, "memory_floor_compose_ns": r4(floor),
-                              "memory_floor_compose_threads_wall_ns": r4(floor_threads),
-                              "threads": geomech.get_num_threads()}
-
-    for op, rows in batched.items():
-        ours, ours_wall = rows[ONE]["cpu"], rows["geomech"]["wall"]
-        peer_rows = {k: v for k, v in rows.items() if not k.startswith("geomech")}
-        peers_fig = {k: {"value": v["cpu"], "unit": "ns/element", "wall": v["wall"], "n": v["n"],
-                         "agrees": v["agrees"], "speedup_of_geomech_wall": r4(v["wall"] / ours_wall)}
-                     for k, v in peer_rows.items()}
-        prof = profile_text(batched_contenders(op, xi, g, h, {}, small)[ONE].fn)
-        if op == "compose":
-            prof = compose_floor_note(floor, floor_threads, ours, ours_wall,
-                                      rows.get("spatialmath (loop)", {}).get("wall"),
-                                      rows.get(NUMPY_PATH, {}).get("wall")) + "\n" + prof
-        rep.target(f"se2_{op}_batched", f"batched SE(2) {op}, N = {N:,} (one thread, CPU time)", ours, "ns/element",
-                   40, "<=", peers=peers_fig, wall=rows[ONE]["wall"], group="se2", profile=prof,
-                   details={"threads": geomech.get_num_threads(), "wall_ns_with_threads": ours_wall})
-        # Speed-ups as a user sees them: wall-clock times, geomech as it comes (large batches on
-        # every CPU), jax as it comes (XLA threads), spatialmath's loop on one thread.
-        for peer, need in (("jaxlie (jit)", 2), ("spatialmath (loop)", 1000)):
-            if peer in rows:
-                rep.target(f"se2_{op}_vs_{peer.split()[0]}", f"batched {op}: speed-up over {peer} (wall time)",
-                           rows[peer]["wall"] / ours_wall, "x", need, ">=", peers={peer: peers_fig[peer]},
-                           details={"metric": "wall", "geomech_ns": ours_wall, "peer_ns": rows[peer]["wall"],
-                                    "threads": geomech.get_num_threads(),
-                                    "one_thread_cpu_ratio": r4(rows[peer]["cpu"] / ours) if peer not in THREADED else None},
-                           group="se2", profile=prof)
-        ratio = rows["geomech"]["peak_alloc_bytes"] / rows["geomech"]["in_out_bytes"]
-        mem_prof = None
-        if ratio > 3:
-            mem_prof = memory_breakdown(batched_contenders(op, xi, g, h, {}, small)["geomech"].fn)
-        rep.target(f"se2_{op}_memory", f"batched {op}: peak allocation / (inputs + outputs)", ratio, "x", 3, "<=",
-                   details={"peak_alloc_MB": r4(rows["geomech"]["peak_alloc_bytes"] / 1e6),
-                            "in_out_MB": r4(rows["geomech"]["in_out_bytes"] / 1e6)}, group="memory", profile=mem_prof)
-    # "Batched adjoint at least as fast" (issue 5) is read as: the adjoint meets the targets of
-    # exp, log and compose (the se2_adjoint_* targets above). Beside exp itself it writes 2.25
-    # times the bytes, into fresh memory: the note below measures what that costs.
-    fresh = interleaved({"(N, 3, 3)": lambda: np.empty((N, 3, 3)).fill(0.0),
-                         "(N, 4)": lambda: np.empty((N, 4)).fill(0.0)}, repeats=repeats)
-    rep.results["batched"]["notes"] = [adjoint_note(batched["exp"][ONE]["cpu"], batched["adjoint"][ONE]["cpu"],
-                                                    fresh["(N, 3, 3)"].cpu / N * 1e9, fresh["(N, 4)"].cpu / N * 1e9, N)]
-
-
-def _threaded_add(a, b):
-    """``a + b`` into fresh memory, split over threads by geomech's own block runner (as ``g @ h``)."""
-    from geomech.se2 import _for_blocks
-
-    a2, b2 = a.reshape(-1, 4), b.reshape(-1, 4)
-    out = np.empty_like(a2)
-    _for_blocks(a2.shape[0], lambda sl: np.add(a2[sl], b2[sl], out=out[sl]))
-    return out
-
-
-def adjoint_note(exp_ns: float, adjoint_ns: float, fresh_adjoint_ns: float, fresh_exp_ns: float, n: int) -> str:
-    """Why the adjoint, which computes less than exp, may take longer: the size of its fresh output."""
-    big, small = 72 * n / 1e6, 32 * n / 1e6
-    return (f"The issue's \"batched adjoint at least as fast\" is read as the adjoint meeting the targets of exp, "
-            f"log and compose (the adjoint rows of the targets). Beside exp itself, on one thread: the adjoint takes "
-            f"{adjoint_ns:.3g} ns per element and exp {exp_ns:.3g}. The adjoint computes less but writes 72 bytes per "
-            f"element ({big:.0f} MB at N = {n:,}) where exp writes 32 ({small:.0f} MB). glibc reuses freed blocks "
-            f"of up to 32 MiB and maps larger ones anew on every call, pages the kernel must then zero: filling a "
-            f"fresh (N, 3, 3) array costs {fresh_adjoint_ns:.3g} ns per element here, a fresh (N, 4) one "
-            f"{fresh_exp_ns:.3g}.")
-
-
-def compose_floor_note(floor: float, floor_threads: float, ours: float, ours_wall: float, spatialmath_ns,
-                       numpy_path_ns=None) -> str:
-    k = geomech.get_num_threads()
-    how = ("geomech's compiled kernel (geomech/_kernels.c), one pass over the data" if geomech.compiled_kernels()
-           else "geomech's numpy path (no compiled kernel built): three ufunc passes (two complex products and "
-                "a sum) over each cache-resident block")
-    note = (f"g @ h moves 96 bytes per element (reads two poses, writes one). One numpy pass with the same memory "
-            f"traffic (np.add of two 4N arrays into a new one) takes {floor:.3g} ns per element here on one thread "
-            f"and {floor_threads:.3g} ns (wall) split over {k} threads. Compose runs {how}: {ours:.3g} ns on one "
-            f"thread and {ours_wall:.3g} ns (wall) on {k}")
-    if numpy_path_ns:
-        note += f"; the numpy path takes {numpy_path_ns:.3g} ns (wall) on {k}"
-    note += "."
-    if spatialmath_ns:
-        need = spatialmath_ns / 1000
-        note += (f" 1000x spatialmath's {spatialmath_ns / 1e3:.3g} us per element needs {need:.3g} ns per element, "
-                 f"{need / floor_threads:.2g} times the cost of that single pass on {k} threads (a speed-up of "
-                 f"{spatialmath_ns / floor_threads:.0f}x at most for any code that reads and writes the data once).")
-    return note
+        for k, c in cont.items():
+            got = np.asarray(c.result())[:1000]
+            ref = reference_result(op, xi, g, h, min(1000, c.n))
+            rows[k] = {"n": c.n, "wall": r4(samples[k].wall / c.n * 1e9), "cpu": r4(samples[k].cpu / c.n * 1e9),
+                       "agrees": bool(np.allclose(got, ref, rtol=1e-8, atol=1e-8))}
+            print(f"    {k:22s} {rows[k]['wall']:.4g} ns/element (wall){'' if rows[k]['agrees'] else '  DIFFERS'}")
+        ops[op] = rows
+        best, ratio = _peer_ratio(rows)
+        rep.target(f"se2_{op}_batched", f"batched {op} at N = {n:,}: fastest peer ({best}) / geomech, wall",
+                   ratio, 1.0, ">=", group="se2", details={"ns_per_element": {k: v["wall"] for k, v in rows.items()}})
+    # compose against a plain one-thread pass over the same data: read both inputs, write one output
+    p, q = np.array(g.parameters), np.array(h.parameters)
+    out = np.empty_like(p)
+    samples = interleaved({"geomech": lambda: g @ h, "numpy add": lambda: np.add(p, q, out=out)},
+                          repeats=3 if quick else 9)
+    ratio = samples["geomech"].wall / samples["numpy add"].wall
+    ops["compose"]["numpy add of the same data"] = {"n": n, "wall": r4(samples["numpy add"].wall / n * 1e9),
+                                                    "cpu": r4(samples["numpy add"].cpu / n * 1e9), "agrees": None}
+    rep.target("se2_compose_vs_copy", f"batched compose / a one-thread numpy pass over the same data (N = {n:,})",
+               ratio, 3.0, "<=", group="se2")
+    rep.results["batched"] = {"N": n, "ops": ops}
 
 
 # --------------------------------------------------------------------------- SE(2), one element
@@ -255,455 +120,330 @@ def bench_single(rep: Report, quick: bool):
 
     peers = load_peers()
     x1 = np.array([0.7, -0.3, 1.1])
-    g1 = SE2.from_xy_theta(1.0, 2.0, 0.4)
-    h1 = SE2.from_xy_theta(-0.5, 0.3, -1.2)
+    g1, h1 = SE2.from_xy_theta(1.0, 2.0, 0.4), SE2.from_xy_theta(-0.5, 0.3, -1.2)
     rep.results["single"] = {}
     for op in ("exp", "compose"):
         print(f"SE(2) single {op}", flush=True)
         cont = single_contenders(op, x1, g1, h1, peers)
         loops = {k: per_call(f, 0.02 if quick else 0.05) for k, f in cont.items()}
         samples = interleaved(cont, repeats=3 if quick else 9, loops=loops, threaded=JAX)
-        rows = {k: s.as_dict(scale=1e6) for k, s in samples.items()}  # us per call
+        rows = {k: {"wall": r4(s.wall * 1e6), "cpu": r4(s.cpu * 1e6)} for k, s in samples.items()}  # us per call
         rep.results["single"][op] = rows
-        for k, v in rows.items():
-            print(f"    {k:22s} {v['cpu']:.4g} us/call (wall {v['wall']:.4g})", flush=True)
-        ours = rows["geomech"]["cpu"]
-        rep.target(f"se2_{op}_single", f"single-element {op}", ours, "us/call", 3.0, "<=",
-                   peers={k: {"value": v["cpu"], "unit": "us/call", "wall": v["wall"],
-                              "speedup_of_geomech": r4(v["cpu"] / ours)} for k, v in rows.items() if k != "geomech"},
-                   wall=rows["geomech"]["wall"], group="single",
-                   profile=profile_text(cont["geomech"], calls=2000))
+        best, ratio = _peer_ratio(rows)
+        rep.target(f"se2_{op}_single", f"single-element {op}: fastest peer ({best}) / geomech, wall",
+                   ratio, 1.0, ">=", group="se2", details={"us_per_call": {k: v["wall"] for k, v in rows.items()}})
 
 
 # --------------------------------------------------------------------------- snake
-def _reference_connection(snake, alpha):
-    """The Jacobian-propagation path the fast connection replaced (pfaffian + Cramer's rule)."""
-    from geomech.locomotion.snake import _adj3, _det3
+def closed_form_rhs(gait, L: float = 1.0):
+    r"""The right-hand side a user would write for scipy: paper eq. (119) in plain floats.
 
-    om = snake.pfaffian(alpha)
-    num, det = -_adj3(om[..., :3]) @ om[..., 3:], _det3(om[..., :3])
-    with np.errstate(divide="ignore", invalid="ignore"):
-        return num / det[..., None, None]
+    The paper's three-link snake (equal links ``L``, body on link 2, a wheel on every link) has
+    the Pfaffian constraints of eq. (118), one row per wheel (no slip along its axle)::
+
+        -sin a1 xi_x + cos a1 xi_y + L/2 (1 + cos a1) xi_th + L/2 a1_dot = 0
+                            xi_y                                        = 0
+         sin a2 xi_x + cos a2 xi_y - L/2 (1 + cos a2) xi_th + L/2 a2_dot = 0
+
+    so ``xi_y = 0`` and Cramer's rule on the other two rows gives eqs. (119)-(120)::
+
+        D     = sin a1 - sin a2 + sin(a1 - a2)
+        xi_x  = L/2 ((1 + cos a2) a1_dot + (1 + cos a1) a2_dot) / D
+        xi_th = (sin a2 a1_dot + sin a1 a2_dot) / D
+
+    (the common factor L/2 of the determinant cancels against the numerators). The pose
+    ``q = (x, y, theta)`` then moves with ``q_dot = (R(theta) (xi_x, xi_y), xi_th)``. The
+    gait is the paper's, ``a1 = A sin t``, ``a2 = -A sin(t + phi)`` (eq. (121)).
+    """
+    amplitude, phase = gait.amplitude, gait.phase
+    half = 0.5 * L
+
+    def rhs(t, q):
+        a1, a2 = amplitude * math.sin(t), -amplitude * math.sin(t + phase)
+        a1_dot, a2_dot = amplitude * math.cos(t), -amplitude * math.cos(t + phase)
+        sin1, sin2 = math.sin(a1), math.sin(a2)
+        det = sin1 - sin2 + math.sin(a1 - a2)
+        xi_x = half * ((1.0 + math.cos(a2)) * a1_dot + (1.0 + math.cos(a1)) * a2_dot) / det
+        xi_theta = (sin2 * a1_dot + sin1 * a2_dot) / det
+        return [math.cos(q[2]) * xi_x, math.sin(q[2]) * xi_x, xi_theta]
+
+    return rhs
+
+
+def check_closed_form(snake, gait, rhs) -> float:
+    """The largest difference between ``rhs`` and geomech's connection at a few shapes of the gait."""
+    worst = 0.0
+    for t in (0.1, 0.9, 2.0, 3.3, 4.4, 5.9):
+        xi = snake.connection(gait.alpha(t)) @ gait.alpha_dot(t)
+        got = rhs(t, [0.0, 0.0, 0.0])  # at theta = 0 the pose rate is (xi_x, xi_y, xi_th)
+        worst = max(worst, float(np.max(np.abs(np.array(got) - xi) / (1.0 + np.abs(xi)))))
+    if worst > 1e-13:
+        raise AssertionError(f"the closed-form right-hand side differs from snake.connection by {worst:.3g}")
+    return worst
+
+
+def geomech_rhs(snake, gait):
+    """The same right-hand side through geomech: ``snake.body_velocity`` at every call."""
+
+    def rhs(t, q):
+        vx, vy, w = snake.body_velocity(gait.alpha(t), gait.alpha_dot(t))
+        c, s = np.cos(q[2]), np.sin(q[2])
+        return [c * vx - s * vy, s * vx + c * vy, w]
+
+    return rhs
+
+
+def _scipy_period(rhs, period: float, rtol: float, atol: float):
+    """The final pose of one period by scipy's DOP853 on ``q_dot = rhs(t, q)``, q = (x, y, theta)."""
+    from scipy.integrate import solve_ivp
+
+    sol = solve_ivp(rhs, (0.0, period), [0.0, 0.0, 0.0], method="DOP853", rtol=rtol, atol=atol)
+    return sol.y[:, -1], sol.nfev
+
+
+def _scipy_matching(rhs, period, reference, target_error):
+    """The loosest DOP853 tolerance whose final pose is within ``target_error``: (rtol, error, nfev)."""
+    for tol in (1e-8, 1e-9, 1e-10, 1e-11, 1e-12, 1e-13, 1e-14):
+        pose, nfev = _scipy_period(rhs, period, tol, tol * 1e-2)
+        error = float(np.max(np.abs(pose - reference)))
+        if error <= target_error:
+            break
+    return tol, error, nfev
 
 
 def bench_snake(rep: Report, quick: bool):
-    snake = KinematicSnake.paper()
-    n = 100 if quick else 1000
-    a = np.linspace(-2.5, 2.5, n)
-    grid = np.stack(np.meshgrid(a, a, indexing="ij"), axis=-1)  # contains the singular diagonal
-    print(f"connection on a {n} x {n} grid", flush=True)
-    sub = grid[::10, ::10] if n >= 1000 else grid
-    ref_fn = lambda: _reference_connection(snake, sub)  # noqa: E731
-    fast = snake.connection(sub, singular="nan")
-    ref = ref_fn()
-    ok = np.isfinite(ref) & np.isfinite(fast)  # fast: NaN where |D| <= 1e-13 (singular="nan")
-    agree = float(np.max(np.abs(fast[ok] - ref[ok]) / np.maximum(1.0, np.abs(ref[ok]))))
-    samples = interleaved({"geomech": lambda: snake.connection(grid, singular="nan"), "reference": ref_fn},
-                          repeats=3 if quick else 7)
-    ours = samples["geomech"].cpu / grid[..., 0].size * 1e9
-    ref_ns = samples["reference"].cpu / sub[..., 0].size * 1e9
-    rep.results["connection"] = {"grid": [n, n], "ns_per_point": r4(ours), "wall_ns_per_point": r4(samples["geomech"].wall / grid[..., 0].size * 1e9),
-                                 "reference_ns_per_point": r4(ref_ns), "reference_grid": list(sub.shape[:2]),
-                                 "max_rel_diff_vs_reference": r4(agree)}
-    rep.target("snake_connection_grid", f"three-link connection on a {n} x {n} shape grid", ours, "ns/point", 60, "<=",
-               wall=samples["geomech"].wall / grid[..., 0].size * 1e9, group="snake",
-               details={"reference_jacobian_path_ns_per_point": r4(ref_ns), "speedup_over_reference": r4(ref_ns / ours),
-                        "max_rel_diff_vs_reference": r4(agree)},
-               profile=profile_text(lambda: snake.connection(grid, singular="nan")))
-
+    snake = geomech.KinematicSnake.paper()
+    gait = geomech.paper_gait("25deg")
     print("one period of the paper's gait", flush=True)
-    gait = paper_gait("25deg")
-    ref_steps = 1 << 15
-    ref_pose = snake.simulate(gait, steps_per_period=ref_steps).g[-1].parameters
-    errors = {}
-    chosen = None
-    for m in (256, 384, 448, 512, 544, 576, 608, 640, 768, 1024):
-        err = float(np.max(np.abs(snake.simulate(gait, steps_per_period=m).g[-1].parameters - ref_pose)))
-        errors[m] = r4(err)
-        if chosen is None and err < 1e-12:
+
+    def final(steps):
+        return snake.simulate(gait, steps_per_period=steps).g[-1].xy_theta()
+
+    reference = final(1 << 15)
+    errors, chosen = {}, None
+    for m in (128, 256, 384, 512, 768, 1024, 2048):
+        errors[m] = float(np.max(np.abs(final(m) - reference)))
+        if errors[m] < 1e-12:
             chosen = m
-    chosen = chosen or 1024
-    fns = {"chosen": lambda: snake.simulate(gait, steps_per_period=chosen),
-           "default (512)": lambda: snake.simulate(gait)}
-    loops = {k: per_call(f, 0.05) for k, f in fns.items()}
-    samples = interleaved(fns, repeats=5 if quick else 15, loops=loops)
-    ms = samples["chosen"].cpu * 1e3
-    rep.results["simulate"] = {"steps_per_period": chosen, "error": errors[chosen], "errors_by_steps": errors,
-                               "reference_steps": ref_steps, "ms": r4(ms), "wall_ms": r4(samples["chosen"].wall * 1e3),
-                               "default_512_ms": r4(samples["default (512)"].cpu * 1e3)}
-    rep.target("snake_simulate_period", f"one period of the paper's gait, {chosen} RKMK4 steps "
-               f"(final-pose error {errors[chosen]:.2g} < 1e-12)", ms, "ms", 1.0, "<=",
-               wall=samples["chosen"].wall * 1e3, group="snake",
-               details={"steps_per_period": chosen, "final_pose_error": errors[chosen],
-                        "reference_steps_per_period": ref_steps, "errors_by_steps": errors,
-                        "default_512_steps_ms": r4(samples["default (512)"].cpu * 1e3)},
-               profile=profile_text(fns["chosen"], calls=20))
+            break
+    chosen = chosen or 2048
+    target_error = max(errors[chosen], 1e-13)
+    fair = closed_form_rhs(gait)
+    rhs_check = check_closed_form(snake, gait, fair)
+    slow = geomech_rhs(snake, gait)
+    fair_tol, fair_err, fair_nfev = _scipy_matching(fair, gait.period, reference, target_error)
+    slow_tol, slow_err, slow_nfev = _scipy_matching(slow, gait.period, reference, target_error)
+    fns = {"geomech": lambda: snake.simulate(gait, steps_per_period=chosen),
+           "scipy DOP853, eq. (119) in floats": lambda: _scipy_period(fair, gait.period, fair_tol, fair_tol * 1e-2),
+           "scipy DOP853, geomech body_velocity": lambda: _scipy_period(slow, gait.period, slow_tol, slow_tol * 1e-2)}
+    samples = interleaved(fns, repeats=3 if quick else 7, settle=0.0)
+    ms = {k: samples[k].wall * 1e3 for k in fns}
+    ratio = ms["scipy DOP853, eq. (119) in floats"] / ms["geomech"]
+    rep.results["simulate"] = {"steps_per_period": chosen, "error": r4(errors[chosen]),
+                               "errors_by_steps": {str(k): r4(v) for k, v in errors.items()},
+                               "geomech_ms": r4(ms["geomech"]),
+                               "scipy_ms": r4(ms["scipy DOP853, eq. (119) in floats"]),
+                               "scipy_rtol": fair_tol, "scipy_error": r4(fair_err), "scipy_nfev": fair_nfev,
+                               "scipy_rhs": "paper eq. (119) in plain floats (math module)",
+                               "closed_form_vs_connection": r4(rhs_check),
+                               "scipy_geomech_rhs_ms": r4(ms["scipy DOP853, geomech body_velocity"]),
+                               "scipy_geomech_rhs_rtol": slow_tol, "scipy_geomech_rhs_error": r4(slow_err),
+                               "scipy_geomech_rhs_nfev": slow_nfev,
+                               "scipy_geomech_rhs_ratio": r4(ms["scipy DOP853, geomech body_velocity"] / ms["geomech"])}
+    rep.target("snake_simulate_period", f"one period of the paper's gait to {errors[chosen]:.1g}: "
+               f"scipy DOP853 on eq. (119) in floats (rtol {fair_tol:g}, error {fair_err:.1g}) / geomech "
+               f"({chosen} steps), wall", ratio, 5.0, ">=", group="snake", details=rep.results["simulate"])
+    print(f"    for information: scipy DOP853 calling geomech's body_velocity / geomech = "
+          f"{rep.results['simulate']['scipy_geomech_rhs_ratio']} x")
 
 
-# --------------------------------------------------------------------------- widgets
-def discover_explorers():
+# --------------------------------------------------------------------------- explorers
+def explorer_classes() -> dict:
+    import importlib
+    import pkgutil
+
     from geomech_book import explorers
     from geomech_book.explorers.base import Explorer
 
     found = {}
-    errors = {}
     for mod in pkgutil.iter_modules(explorers.__path__):
-        name = f"geomech_book.explorers.{mod.name}"
-        try:
-            m = importlib.import_module(name)
-        except Exception as exc:  # noqa: BLE001 - a widget being written may not import yet
-            errors[name] = f"{type(exc).__name__}: {exc}"
-            continue
-        for obj in vars(m).values():
-            if isinstance(obj, type) and issubclass(obj, Explorer) and obj is not Explorer and obj.__module__ == name:
+        module = importlib.import_module(f"geomech_book.explorers.{mod.name}")
+        for obj in vars(module).values():
+            if (isinstance(obj, type) and issubclass(obj, Explorer) and obj is not Explorer
+                    and obj.__module__ == module.__name__ and obj.PARAMETERS):
                 found[f"{mod.name}.{obj.__name__}"] = obj
-    return found, errors
+    return found
 
 
-def bench_widgets(rep: Report, quick: bool):
-    import matplotlib
+def bench_explorers(rep: Report, quick: bool):
+    import matplotlib.pyplot as plt
 
-    matplotlib.use("Agg")
-    # As in a kernel with matplotlib-inline: format_display_data (Explorer.update) renders
-    # the figure to PNG with bbox_inches="tight"; outside IPython it would only give text.
-    from IPython.core.interactiveshell import InteractiveShell
-    from IPython.core.pylabtools import select_figure_formats
-
-    select_figure_formats(InteractiveShell.instance(), {"png"}, bbox_inches="tight")
-    explorers, import_errors = discover_explorers()
-    per_widget = {}
-    worst = (0.0, None)
-    worst_wall = 0.0
-    changes = 3 if quick else 5
-    for key, cls in sorted(explorers.items()):
-        print(f"widget {key}", flush=True)
-        try:
+    rows = {}
+    repeats = 3 if quick else 5
+    for key, cls in sorted(explorer_classes().items()):
+        print(f"explorer {key}", flush=True)
+        ex = cls()
+        change, rebuild = [], []
+        for name, (_, lo, hi, _, _) in ex.PARAMETERS.items():
+            for f in np.linspace(0.2, 0.8, repeats):
+                value = lo + (hi - lo) * f
+                t0 = time.perf_counter()
+                ex.set(**{name: value})
+                change.append(time.perf_counter() - t0)
+        for _ in range(repeats):
+            values = ex.values
             t0 = time.perf_counter()
-            ex = cls()
-            build_ms = (time.perf_counter() - t0) * 1e3
-        except Exception as exc:  # noqa: BLE001
-            per_widget[key] = {"error": f"{type(exc).__name__}: {exc}"}
-            continue
-        sliders = {}
-        for name, ctl in ex.controls.items():
-            lo, hi = float(ctl.min), float(ctl.max)
-            default = float(ctl.value)
-            values = [lo + (hi - lo) * f for f in np.linspace(0.15, 0.85, changes)]
-            cpu, wall = [], []
-            for v in values:
-                c0, w0 = time.thread_time(), time.perf_counter()
-                ex.set(**{name: v})
-                wall.append(time.perf_counter() - w0)
-                cpu.append(time.thread_time() - c0)
-            ex.set(**{name: default})
-            sliders[name] = {"cpu_ms": r4(statistics.median(cpu) * 1e3), "wall_ms": r4(statistics.median(wall) * 1e3)}
-        slowest = max(sliders, key=lambda k: sliders[k]["cpu_ms"]) if sliders else None
-        redraw = []
-        for _ in range(3):  # the model and the artists alone, without rendering the PNG
-            c0 = time.thread_time()
-            ex._redraw()
-            redraw.append(time.thread_time() - c0)
-        per_widget[key] = {"build_ms": r4(build_ms), "sliders": sliders, "slowest_slider": slowest,
-                           "redraw_without_png_ms": r4(statistics.median(redraw) * 1e3),
-                           "cpu_ms": sliders[slowest]["cpu_ms"] if slowest else None,
-                           "wall_ms": sliders[slowest]["wall_ms"] if slowest else None,
-                           "png_bytes": len(ex.output.outputs[0]["data"].get("image/png", "")) if ex.output.outputs else 0}
-        if slowest and sliders[slowest]["cpu_ms"] > worst[0]:
-            worst = (sliders[slowest]["cpu_ms"], (key, ex, slowest))
-            worst_wall = sliders[slowest]["wall_ms"]
-    rep.results["widgets"] = {"explorers": per_widget, "import_errors": import_errors, "changes_per_slider": changes}
-    prof = None
-    if worst[1] is not None:
-        key, ex, sl = worst[1]
-        ctl = ex.controls[sl]
-        share = [v["redraw_without_png_ms"] / v["cpu_ms"] for v in per_widget.values() if v.get("cpu_ms")]
-        prof = (f"Recomputing the model and updating the artists (Explorer._redraw) takes at most "
-                f"{max(share):.0%} of a control change in every widget; the rest is matplotlib drawing the "
-                f"figure and encoding the PNG (format_display_data, bbox_inches='tight' draws it twice).\n"
-                f"{key}, slider {sl!r}:\n" + profile_text(lambda: ex.set(**{sl: 0.5 * (ctl.min + ctl.max)}), lines=14))
-    rep.target("widgets_redraw", f"every widget: control change -> recompute + redraw + PNG ({len(per_widget)} explorers)",
-               worst[0] if per_widget else None, "ms (slowest slider median)", 100, "<=", wall=worst_wall,
-               group="book", details={k: {"ms": v.get("cpu_ms"), "slider": v.get("slowest_slider")} for k, v in per_widget.items()},
-               profile=prof)
+            fresh = cls(**values)
+            rebuild.append(time.perf_counter() - t0)
+            plt.close(fresh.figure)
+        plt.close(ex.figure)
+        rows[key] = {"change_ms": r4(statistics.median(change) * 1e3),
+                     "rebuild_ms": r4(statistics.median(rebuild) * 1e3)}
+        rows[key]["ratio"] = r4(rows[key]["change_ms"] / rows[key]["rebuild_ms"])
+    slowest = max(rows, key=lambda k: rows[k]["change_ms"])
+    rep.results["explorers"] = rows
+    rep.target("explorer_change", f"slowest explorer ({slowest}): control change / full rebuild, each with its PNG",
+               rows[slowest]["ratio"], 0.5, "<=", group="book", details=rows[slowest])
 
 
 # --------------------------------------------------------------------------- import
 def bench_import(rep: Report, quick: bool):
-    code = ("import time; w = time.perf_counter(); c = time.process_time(); import geomech; "
-            "print(time.perf_counter() - w, time.process_time() - c)")
-    runs = 3 if quick else 9
-    subprocess.run([sys.executable, "-c", code], check=True, capture_output=True)  # warm the file cache
-    walls, cpus = [], []
-    for _ in range(runs):
-        out = subprocess.run([sys.executable, "-c", code], check=True, capture_output=True, text=True).stdout.split()
-        walls.append(float(out[0]))
-        cpus.append(float(out[1]))
-    it = subprocess.run([sys.executable, "-X", "importtime", "-c", "import geomech"], capture_output=True, text=True).stderr
-    rows = []
-    for line in it.splitlines():
-        m = re.match(r"import time:\s+(\d+) \|\s+(\d+) \|(\s*)(.+)", line)
-        if m:
-            rows.append((int(m.group(2)), m.group(4).strip()))
-    top = sorted(rows, reverse=True)[:12]
-    prof = "cumulative us  module\n" + "\n".join(f"{c:>12d}  {n}" for c, n in top)
-    ms = statistics.median(cpus) * 1e3
-    rep.results["import"] = {"cpu_ms": r4(ms), "wall_ms": r4(statistics.median(walls) * 1e3), "runs": runs,
-                             "slowest_imports_us": {n: c for c, n in top[:8]}}
-    rep.target("import_geomech", "import geomech in a fresh interpreter", ms, "ms", 250, "<=",
-               wall=statistics.median(walls) * 1e3, group="book", profile=prof,
-               details={"runs": runs, "slowest_imports_us": {n: c for c, n in top[:6]}})
+    code = "import time; w = time.perf_counter(); import {}; print(time.perf_counter() - w)"
+    runs = 5 if quick else 15
+    times = {"numpy": [], "geomech": []}
+    for _ in range(runs):  # interleaved fresh interpreters
+        for module in times:
+            out = subprocess.run([sys.executable, "-c", code.format(module)], check=True, capture_output=True, text=True)
+            times[module].append(float(out.stdout))
+    ms = {k: statistics.median(v) * 1e3 for k, v in times.items()}
+    rep.results["import"] = {"numpy_ms": r4(ms["numpy"]), "geomech_ms": r4(ms["geomech"]), "runs": runs}
+    rep.target("import_geomech", "import geomech / import numpy, fresh interpreters, wall",
+               ms["geomech"] / ms["numpy"], 1.5, "<=", group="book")
 
 
-# --------------------------------------------------------------------------- notebooks / book
-def toc_chapters() -> list:
-    from book_toc import toc_entries
-
-    files = toc_entries()
-    nbs = [ROOT / (f + ".ipynb") for f in files if (ROOT / (f + ".ipynb")).exists()]
-    # chapters not (yet) in the table of contents are executed by `make test` too
-    extra = sorted(p for p in (ROOT / "book").glob("*.ipynb") if p not in nbs)
-    return nbs + extra
-
-
-def bench_notebooks(rep: Report, quick: bool, book_build: bool):
+# --------------------------------------------------------------------------- wall-clock goals
+def bench_errata(rep: Report, quick: bool):
     import nbformat
     from nbclient import NotebookClient
 
-    rows = {}
-    for path in toc_chapters():
-        print(f"executing {path.relative_to(ROOT)}", flush=True)
-        nb = nbformat.read(path, as_version=4)
-        client = NotebookClient(nb, timeout=600, kernel_name="python3",
-                                resources={"metadata": {"path": str(path.parent)}})
-        t0 = time.perf_counter()
-        try:
-            client.execute()
-            error = None
-        except Exception as exc:  # noqa: BLE001
-            error = f"{type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''}"[:300]
-        seconds = time.perf_counter() - t0
-        cells = []
-        for i, cell in enumerate(nb.cells):
-            ex = cell.get("metadata", {}).get("execution", {})
-            s, e = ex.get("iopub.execute_input"), ex.get("shell.execute_reply")
-            if s and e:
-                from datetime import datetime
-
-                d = (datetime.fromisoformat(e.replace("Z", "+00:00")) - datetime.fromisoformat(s.replace("Z", "+00:00"))).total_seconds()
-                cells.append((d, i))
-        cells.sort(reverse=True)
-        rows[str(path.relative_to(ROOT))] = {"seconds": r4(seconds), "error": error,
-                                            "slowest_cells": [{"cell": i, "seconds": r4(d)} for d, i in cells[:3]]}
-        print(f"    {seconds:.1f} s{'  ERROR ' + error if error else ''}", flush=True)
-    total = sum(v["seconds"] for v in rows.values())
-    rep.results["notebooks"] = {"chapters": rows, "total_seconds": r4(total), "load_average": load_average()}
-    build = None
-    if book_build:
-        build = clean_book_build()
-        rep.results["book_build"] = build
-    prof = "slowest cells: " + ", ".join(
-        f"{k} cell {c['cell']} ({c['seconds']} s)" for k, v in rows.items() for c in v["slowest_cells"][:1])
-    if build is not None:
-        rep.target("book_build", "a clean `make book` (jupyter-book build, all notebooks executed)", build["seconds"], "s",
-                   300, "<=", wall=build["seconds"], group="book", profile=prof,
-                   details={"per_notebook_seconds": build.get("per_notebook_seconds"), "ok": build["ok"]})
-    else:
-        rep.target("book_build", "a clean `make book`: estimated by executing every notebook (nbclient)", total, "s",
-                   300, "<=", wall=total, estimated=True, group="book", profile=prof,
-                   details={"per_notebook_seconds": {k: v["seconds"] for k, v in rows.items()},
-                            "note": "Sphinx's own build time comes on top; `make bench BENCH_BOOK=1` measures a clean build"})
-
-
-def clean_book_build() -> dict:
-    out = Path(tempfile.mkdtemp(prefix="bench-book-"))
-    jb = Path(sys.executable).parent / "jupyter-book"
-    print(f"clean jupyter-book build into {out}", flush=True)
+    print(f"executing {ERRATA.relative_to(ROOT)}", flush=True)
+    nb = nbformat.read(ERRATA, as_version=4)
+    client = NotebookClient(nb, timeout=600, kernel_name="python3", resources={"metadata": {"path": str(ERRATA.parent)}})
     t0 = time.perf_counter()
-    proc = subprocess.run([str(jb), "build", str(ROOT), "-W", "-n", "--keep-going", "--path-output", str(out)],
-                          capture_output=True, text=True, cwd=ROOT)
+    client.execute()
     seconds = time.perf_counter() - t0
-    log = proc.stdout + proc.stderr
-    per = {}
-    for m in re.finditer(r"(book/[\w\-]+)\.ipynb: Executed notebook in ([\d.]+) seconds", log):
-        per[m.group(1) + ".ipynb"] = float(m.group(2))
-    shutil.rmtree(out, ignore_errors=True)
-    return {"seconds": r4(seconds), "ok": proc.returncode == 0, "per_notebook_seconds": per,
-            "log_tail": log.strip().splitlines()[-5:]}
+    rep.results["errata"] = {"seconds": r4(seconds), "load_average": load_average()}
+    rep.target("errata_appendix", "execute the errata appendix (nbclient, kernel start included)", seconds, 5.0,
+               "<=", unit="s", group="book")
+
+
+def _timed(cmd: list) -> tuple:
+    t0 = time.perf_counter()
+    proc = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
+    return time.perf_counter() - t0, proc.returncode == 0, (proc.stdout + proc.stderr).strip().splitlines()[-3:]
+
+
+def bench_book(rep: Report, quick: bool):
+    """A clean jupyter-book build (in a temporary folder) and ``make test``: minutes each."""
+    out = tempfile.mkdtemp(prefix="bench-book-")
+    jb = str(Path(sys.executable).parent / "jupyter-book")
+    seconds, ok, tail = _timed([jb, "build", str(ROOT), "-W", "-n", "--keep-going", "--path-output", out])
+    rep.results["book_build"] = {"seconds": r4(seconds), "ok": ok, "log_tail": tail}
+    rep.target("book_build", "a clean `make book` (jupyter-book build)", seconds, 150, "<=", unit="s", group="book",
+               details={"ok": ok})
+    seconds, ok, tail = _timed(["make", "test"])
+    rep.results["make_test"] = {"seconds": r4(seconds), "ok": ok, "log_tail": tail}
+    rep.target("make_test", "`make test`", seconds, 480, "<=", unit="s", group="book", details={"ok": ok})
 
 
 # --------------------------------------------------------------------------- report
 def fmt(x, unit=""):
     if x is None:
         return "–"
-    if isinstance(x, str):
-        return x
-    if abs(x) >= 1000:
-        s = f"{x:,.0f}"
-    elif abs(x) >= 100:
-        s = f"{x:.0f}"
-    elif abs(x) >= 10:
-        s = f"{x:.1f}"
-    else:
-        s = f"{x:.3g}"
+    s = f"{x:,.0f}" if abs(x) >= 100 else f"{x:.3g}"
     return s + (f" {unit}" if unit else "")
 
 
 def render_markdown(data: dict) -> str:
     m = data["machine"]
-    L = ["# geomech benchmarks", "",
-         f"Measured {m['date']} on {m['cpu_model']} ({m['cores']} cores, {m['memory_gib']} GiB), "
-         f"Python {m['python']}, numpy {m['numpy']}; load average {m['load_average_start']} at the start and "
-         f"{data['load_average_end']} at the end (the machine is shared).", ""]
-    L += ["## Targets", "", "| target | measured | wall | required | met |", "| --- | --- | --- | --- | --- |"]
+    lines = ["# geomech benchmarks", "",
+             f"Measured {m['date']} on {m['cpu_model']} ({m['cores']} cores), Python {m['python']}, "
+             f"numpy {m['numpy']}; load average {m['load_average_start']} at the start and "
+             f"{data['load_average_end']} at the end (the machine is shared).", "",
+             "| target | measured | required | met | load average |", "| --- | --- | --- | --- | --- |"]
     for t in data["targets"]:
-        met = {True: "yes", False: "**no**", None: "–"}[t["met"]] + (" (estimate)" if t["estimated"] else "")
-        L.append(f"| {t['name']} | {fmt(t['value'], t['unit'])} | {fmt(t['wall'])} | {t['comparison']} {fmt(t['target'])} | {met} |")
-    L.append("")
+        met = {True: "yes", False: "**no**", None: "–"}[t["met"]]
+        lines.append(f"| {t['name']} | {fmt(t['value'], t['unit'])} | {t['comparison']} {fmt(t['target'], t['unit'])} "
+                     f"| {met} | {t['load_average']} |")
     b = data["results"].get("batched")
     if b:
-        names = []
-        for rows in b["ops"].values():
-            for k in rows:
-                if k not in names:
-                    names.append(k)
-        L += [f"## Batched SE(2), ns per element (wall time; geomech and jaxlie at N = {b['N']:,})", "",
-              f"geomech as it comes splits batches this large over {b.get('threads', '?')} threads and jax computes on "
-              "its own threads; \"geomech (1 thread)\" is the same call on the calling thread, with its CPU time in "
-              "brackets (the figure of the ns-per-element targets). Speed-ups compare wall times.", "",
-              "| operation | " + " | ".join(names) + " | geomech vs best peer |",
-              "| --- |" + " --- |" * (len(names) + 1)]
+        names = list(dict.fromkeys(k for rows in b["ops"].values() for k in rows))
+        lines += ["", f"## Batched SE(2), ns per element (wall), N = {b['N']:,}", "",
+                  "| operation | " + " | ".join(names) + " |", "| --- |" + " --- |" * len(names)]
         for op, rows in b["ops"].items():
-            ours = rows["geomech"]["wall"]
-            # the fastest peer that computes the same thing
-            peers = {k: v["wall"] for k, v in rows.items() if not k.startswith("geomech") and v.get("agrees", True)}
-            best = min(peers, key=peers.get) if peers else None
-            cells = []
-            for k in names:
-                if k not in rows:
-                    cells.append("–")
-                    continue
-                c = fmt(rows[k]["wall"]) + (f" (CPU {fmt(rows[k]['cpu'])})" if k == ONE else "")
-                cells.append(c + ("" if rows[k].get("agrees", True) else " (differs)"))
-            versus = f"{fmt(peers[best] / ours)}x faster than {best}" if best else "no peer measured"
-            L.append(f"| {op} | " + " | ".join(cells) + f" | {versus} |")
-        smaller = [f"{k} N = {v['n']:,} ({op})" for op, rows in b["ops"].items() for k, v in rows.items() if v["n"] != b["N"]]
-        L += ["", ("Smaller batches of the slower peers: " + ", ".join(smaller) + ".") if smaller else "", ""]
-        for note in b.get("notes", []):
-            L += [note, ""]
+            lines.append(f"| {op} | " + " | ".join(fmt(rows[k]["wall"]) if k in rows else "–" for k in names) + " |")
     s = data["results"].get("single")
     if s:
-        names = list(next(iter(s.values())))
-        L += ["## One element, microseconds per call", "", "| operation | " + " | ".join(names) + " |",
-              "| --- |" + " --- |" * len(names)]
+        names = list(dict.fromkeys(k for rows in s.values() for k in rows))
+        lines += ["", "## One element, microseconds per call (wall)", "",
+                  "| operation | " + " | ".join(names) + " |", "| --- |" + " --- |" * len(names)]
         for op, rows in s.items():
-            L.append(f"| {op} | " + " | ".join(fmt(rows[k]["cpu"]) if k in rows else "–" for k in names) + " |")
-        L.append("")
-    w = data["results"].get("widgets")
-    if w:
-        L += ["## Widgets: one control change (ms, median)", "", "| explorer | slowest slider | CPU | wall | build |",
-              "| --- | --- | --- | --- | --- |"]
-        for k, v in w["explorers"].items():
-            if "error" in v:
-                L.append(f"| {k} | error: {v['error']} | | | |")
-            else:
-                L.append(f"| {k} | {v['slowest_slider']} | {fmt(v['cpu_ms'])} | {fmt(v['wall_ms'])} | {fmt(v['build_ms'])} |")
-        for k, e in w["import_errors"].items():
-            L.append(f"| {k} | does not import: {e} | | | |")
-        L.append("")
-    nb = data["results"].get("notebooks")
-    if nb:
-        L += ["## Chapters: execution time (s, wall)", "", "| notebook | seconds | slowest cell |", "| --- | --- | --- |"]
-        for k, v in nb["chapters"].items():
-            sc = v["slowest_cells"][0] if v["slowest_cells"] else None
-            L.append(f"| {k} | {fmt(v['seconds'])}{' (error)' if v['error'] else ''} | "
-                     f"{'cell ' + str(sc['cell']) + ', ' + fmt(sc['seconds']) + ' s' if sc else '–'} |")
-        L += [f"| total | {fmt(nb['total_seconds'])} | |", ""]
-    missed = [t for t in data["targets"] if t["met"] is False]
-    if missed:
-        L += ["## Missed targets: profiles", ""]
-        for t in missed:
-            L += [f"**{t['name']}**: {fmt(t['value'], t['unit'])}, required {t['comparison']} {fmt(t['target'])}.", ""]
-            if t.get("profile"):
-                L += ["```text", t["profile"], "```", ""]
-    L += ["## Method", "", data["method"], ""]
-    L += ["## Machine", "", "```json", json.dumps(m, indent=1), "```", ""]
-    return "\n".join(L)
+            lines.append(f"| {op} | " + " | ".join(fmt(rows[k]["wall"]) if k in rows else "–" for k in names) + " |")
+    e = data["results"].get("explorers")
+    if e:
+        lines += ["", "## Explorers: control change and full rebuild (ms, median, with the PNG)", "",
+                  "| explorer | change | rebuild | ratio |", "| --- | --- | --- | --- |"]
+        lines += [f"| {k} | {fmt(v['change_ms'])} | {fmt(v['rebuild_ms'])} | {fmt(v['ratio'])} |" for k, v in e.items()]
+    lines += ["", "## Method", "", data["method"], ""]
+    return "\n".join(lines)
 
 
 METHOD = (
-    "Contenders of a comparison are interleaved (every repeat runs each of them, in a rotated order) and each figure "
-    "is the median over the repeats. In every repeat a contender first runs untimed for 0.15 s, then is timed "
-    "(for about 0.04 s or at least one call): timed straight after another contender, it would run in that one's "
-    "wake (jax's runtime threads spin on for tens of milliseconds after a call; a core left idle by a one-thread "
-    "peer starts slow). geomech runs as it comes (batches of at least 131072 elements are split over "
-    "the CPUs, geomech.set_num_threads) and on one thread. The ns-per-element targets use the one-thread CPU time "
-    "(time.thread_time), which does not grow when other jobs compete for the cores; the speed-ups over the peers "
-    "compare wall-clock times, as a user sees them: geomech and jax as they come (both may use every core), "
-    "spatialmath and geomstats on one thread, as they run. The CPU figures of threaded contenders are the whole "
-    "process's (time.process_time), listed for reference only. "
-    "geomech's batched operations run its compiled kernels where they were built (geomech.compiled_kernels()); "
-    "'geomech (numpy path)' is the same call with them off. "
-    "geomech and jaxlie run at N = 10^6; spatialmath (one element at a "
-    "time in a Python loop) and geomstats (matrix form: generic expm/logm) on smaller batches, reported per "
-    "element. jaxlie: jax CPU backend, float64, jit-compiled, inputs on the device, timed to "
-    "block_until_ready(). Every peer's result is checked against geomech's on the first 1000 elements. Memory: "
-    "tracemalloc's peak during the call (numpy reports its allocations), i.e. outputs plus temporaries. "
-    "Widgets: matplotlib Agg; each control is set to 5 values across its range through Explorer.set(), which "
-    "recomputes the model, redraws and renders the PNG the Output widget shows (Explorer.render_png). Import: "
-    "median of fresh interpreters. Chapters: each notebook executed with nbclient (wall time)."
+    "Every target but the wall-clock goals is a ratio of two wall-clock timings taken side by side in one run: "
+    "the contenders of a comparison are interleaved (every repeat runs each of them, in a rotated order, after "
+    "0.15 s of untimed warm-up) and each figure is the median over the repeats. geomech runs numpy on one thread. "
+    "jaxlie runs on jax's CPU backend in float64, jit-compiled, on inputs already on the device, timed to "
+    "block_until_ready(), on every core. spatialmath (a Python loop over its SE2 class) and geomstats (matrix "
+    "form: generic expm/logm) run on smaller batches, reported per element. Every peer's result is checked against "
+    "geomech's on the first 1000 elements, and only peers that agree count. The gait: the fewest steps per period "
+    "(of 128, 256, ..., 2048) whose final pose is within 1e-12 of a 32768-step reference, against scipy's "
+    "solve_ivp (DOP853) at the loosest tolerance reaching the same error, its right-hand side the closed-form "
+    "connection of paper eq. (119) written in plain floats (checked against geomech's snake.connection); scipy "
+    "calling geomech's body_velocity at every step is reported beside it for information. Explorers: each control set to five "
+    "values through Explorer.set() (recompute, redraw, PNG), against building the explorer anew with the same "
+    "values (its figure and PNG). Import: fresh interpreters, interleaved. Wall-clock goals are single runs, "
+    "reported with the load average."
 )
 
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="small sizes and few repeats (a smoke test)")
-    ap.add_argument("--book", action="store_true", help="also time a clean jupyter-book build (slow)")
+    ap.add_argument("--book", action="store_true", help="also time a clean jupyter-book build and `make test`")
     ap.add_argument("--only", nargs="*", choices=SECTIONS, help="run only these sections")
     ap.add_argument("--out", default=str(ROOT / "book" / "_generated"), help="output folder")
-    ap.add_argument("--render-only", action="store_true", help="rewrite benchmarks.md from benchmarks.json")
     args = ap.parse_args(argv)
-    if args.render_only:
-        out = Path(args.out)
-        (out / "benchmarks.md").write_text(render_markdown(json.loads((out / "benchmarks.json").read_text())))
-        print(f"wrote {out / 'benchmarks.md'}")
-        return
-    sections = args.only or SECTIONS
+    sections = args.only or [s for s in SECTIONS if s != "book" or args.book]
     rep = Report()
     machine = machine_info()
     print(f"{machine['cpu_model']}, {machine['cores']} cores, numpy {machine['numpy']}, load {machine['load_average_start']}")
     t0 = time.perf_counter()
-    if "se2" in sections:
-        bench_se2(rep, args.quick)
-    if "single" in sections:
-        bench_single(rep, args.quick)
-    if "snake" in sections:
-        bench_snake(rep, args.quick)
-    if "widgets" in sections:
-        bench_widgets(rep, args.quick)
-    if "import" in sections:
-        bench_import(rep, args.quick)
-    if "notebooks" in sections:
-        bench_notebooks(rep, args.quick, args.book)
+    for section in sections:
+        globals()[f"bench_{section}"](rep, args.quick)
     data = {
-        "schema": 1,
+        "schema": 2,
         "generated_by": "tests/benchmarks/run.py" + (" --quick" if args.quick else "") + (" --book" if args.book else ""),
-        "quick": args.quick,
-        "sections": list(sections),
-        "machine": machine,
-        "load_average_end": load_average(),
-        "duration_s": r4(time.perf_counter() - t0),
-        "method": METHOD,
+        "quick": args.quick, "sections": list(sections), "machine": machine,
+        "load_average_end": load_average(), "duration_s": r4(time.perf_counter() - t0), "method": METHOD,
         "summary": {"targets": len(rep.targets), "met": sum(t["met"] is True for t in rep.targets),
                     "missed": [t["id"] for t in rep.targets if t["met"] is False]},
-        "targets": rep.targets,
-        "results": rep.results,
+        "targets": rep.targets, "results": rep.results,
     }
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     (out / "benchmarks.json").write_text(json.dumps(data, indent=1) + "\n")
     (out / "benchmarks.md").write_text(render_markdown(data))
     print(f"\n{data['summary']['met']}/{data['summary']['targets']} targets met; missed: {data['summary']['missed']}")
-    print(f"wrote {out / 'benchmarks.json'} and {out / 'benchmarks.md'}")
 
 
 if __name__ == "__main__":

@@ -60,7 +60,7 @@ def test_out_of_range_values_are_clamped_with_a_visible_message():
     assert "clamped to 3" in ex.status.value
     ex.set(x=0.0)
     assert ex.status.value == ""
-    with pytest.raises(ValueError, match="'y' must be finite"):
+    with pytest.raises(ValueError, match="'y' must be a finite real number"):
         ex.set(y=float("nan"))
     with pytest.raises(TypeError, match="unknown parameter 'z'"):
         ex.set(z=1.0)

@@ -108,7 +108,7 @@ def test_out_of_range_values_are_clamped_with_a_visible_message():
     _assert_drawn_equals_model(ex)
     ex.set(omega=0.2)
     assert ex.status.value == ""
-    with pytest.raises(ValueError, match="'vx' must be finite"):
+    with pytest.raises(ValueError, match="'vx' must be a finite real number"):
         ex.set(vx=float("inf"))
     with pytest.raises(TypeError, match="unknown parameter 'z'"):
         ex.set(z=1.0)

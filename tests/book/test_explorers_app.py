@@ -14,7 +14,7 @@ from geomech_book.explorers.app import SnakeApp
 
 
 def _snake_xy(app):
-    return np.concatenate([ln.get_xydata() for ln in app.snake_end["links"]])
+    return np.concatenate([ln.get_xydata() for ln in app.snake_end.links])
 
 
 def test_ellipse_gait_is_simulated_and_drawn():
@@ -37,11 +37,10 @@ def test_time_slider_moves_the_snake_along_its_cycle():
     assert k == round(0.5 * (len(tr) - 1))
     assert not np.allclose(_snake_xy(app), at_end)
     # the body link drawn is the simulated pose of the middle link at sample k
-    from geomech_book.figures.snake_gaits import snake_segments
+    from geomech_book.figures.snake_frames import link_segments
 
-    seg = snake_segments(app.snake, tr.alpha[k], tr.g[k])
-    body = np.asarray(app.snake_end["links"][1].get_xydata())
-    np.testing.assert_allclose(body, np.asarray(seg["links"][1]), atol=1e-12)
+    body = np.asarray(app.snake_end.links[1].get_xydata())
+    np.testing.assert_allclose(body, link_segments(app.snake, tr.alpha[k], tr.g[k])[1], atol=1e-12)
 
 
 def test_switching_family_changes_the_gait_and_the_displacement():

@@ -120,7 +120,7 @@ def test_subgroup_explorer_clamps_out_of_range_values_visibly():
     applied = ex.set(omega=100.0)
     assert applied["omega"] == 6.0 and ex.controls["omega"].value == 6.0
     assert "omega = 100 is outside [-6, 6]; clamped to 6" in ex.status.value
-    with pytest.raises(ValueError, match="'vx' must be finite"):
+    with pytest.raises(ValueError, match="'vx' must be a finite real number"):
         ex.set(vx=float("nan"))
     with pytest.raises(TypeError, match="unknown parameter"):
         SubgroupExplorer(speed=1.0)

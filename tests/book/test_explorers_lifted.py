@@ -174,7 +174,7 @@ def test_bad_input_is_rejected_with_the_parameter_named():
         ex.set(action="both")
     with pytest.raises(ValueError, match="'action' must be 'left' or 'right'"):
         LiftedActionsExplorer(action="up")
-    with pytest.raises(ValueError, match="'beta' must be finite"):
+    with pytest.raises(ValueError, match="'beta' must be a finite real number"):
         ex.set(beta=float("nan"))
     with pytest.raises(TypeError, match="unknown parameter 'w'"):
         ex.set(action="right", w=1.0)

@@ -15,13 +15,9 @@ import numpy as np
 import pytest
 
 from geomech import manifolds
-from geomech_book.explorers.manifolds import (
-    MAJOR,
-    MINOR,
-    ArmTorusExplorer,
-    TorusCurveExplorer,
-    arrow_polyline,
-)
+from geomech_book.demos import manifolds as manifold_demos
+from geomech_book.explorers.manifolds import ArmTorusExplorer, TorusCurveExplorer, arrow_polyline
+from geomech_book.figures.manifolds import MAJOR, MINOR
 
 
 def _xy(line):
@@ -40,7 +36,7 @@ def _merge(front, back):
 
 # ------------------------------------------------------------------ the arm and the torus
 def _check_arm_explorer(ex, q):
-    arm = manifolds.TwoLinkArm(1.0, 0.7)
+    arm = manifold_demos.TwoLinkArm(1.0, 0.7)
     j = arm.joint_positions(q)
     a = ex._artists
     np.testing.assert_allclose(_xy(a["link1"]), j[0:2], atol=1e-12)
@@ -105,7 +101,7 @@ def test_arm_explorer_clamps_out_of_range_values_with_a_visible_message():
     _check_arm_explorer(ex, np.array([np.pi, 1.2]))
     ex.set(theta1=0.0)
     assert ex.status.value == ""
-    with pytest.raises(ValueError, match="'theta2' must be finite"):
+    with pytest.raises(ValueError, match="'theta2' must be a finite real number"):
         ex.set(theta2=float("inf"))
     with pytest.raises(TypeError, match="unknown parameter"):
         ArmTorusExplorer(theta3=1.0)
@@ -113,7 +109,7 @@ def test_arm_explorer_clamps_out_of_range_values_with_a_visible_message():
 
 # ------------------------------------------------------------------ the curve and its tangent
 def _check_curve_explorer(ex, t, p, q):
-    line = manifolds.TorusLine((p, q), major=MAJOR, minor=MINOR)
+    line = manifold_demos.TorusLine((p, q), major=MAJOR, minor=MINOR)
     a = ex._artists
     x = manifolds.wrap_angle(line.coordinates(t))
     np.testing.assert_allclose(_xy(a["sq_point"]), [x], atol=1e-12)

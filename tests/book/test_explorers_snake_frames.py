@@ -146,7 +146,7 @@ def test_velocity_explorer_clamps_with_a_visible_message():
     assert "clamped to -1" in ex.status.value
     snake = KinematicSnake.paper()
     np.testing.assert_allclose(ex.model()["xi"], snake.body_velocity([0.6, -0.4], [0.5, -1.0]), atol=ATOL)
-    with pytest.raises(ValueError, match="'alpha1' must be finite"):
+    with pytest.raises(ValueError, match="'alpha1' must be a finite real number"):
         ex.set(alpha1=float("inf"))
     with pytest.raises(ValueError, match="'snake'"):
         SnakeVelocityExplorer(snake=KinematicSnake([1, 1, 1, 1]))

@@ -36,9 +36,9 @@ def test_defaults_draw_three_cycles_of_the_paper_gait(explorer):
     np.testing.assert_allclose(m["net"], [0.6162416739, 0.0476119981, 0.0], atol=1e-8)
     np.testing.assert_allclose(gk[3].translation(), 3 * np.array([0.6162416739, 0.0476119981]), atol=1e-7)
     # the snakes drawn at t = kT (three visible), the last in colour at t = 3T
-    visible = [s["links"][0].get_visible() for s in ex.snakes]
+    visible = [s.links[0].get_visible() for s in ex.snakes]
     assert visible == [True] * 3 + [False] * (ex.MAX_CYCLES - 3)
-    last = np.asarray(ex.snake_last["links"][1].get_xydata())
+    last = np.asarray(ex.snake_last.links[1].get_xydata())
     fr = PAPER.frames(tr.alpha[-1], tr.g[-1])
     np.testing.assert_allclose(last, [fr["f2"].translation(), fr["h2"].translation()], atol=1e-12)
     assert "0.6162" in ex.text.get_text()
@@ -49,7 +49,7 @@ def test_cycles_slider(explorer):
     ex.controls["cycles"].value = 5.0
     tr = ex.model()["trajectory"]
     assert len(tr) == 5 * 128 + 1
-    assert [s["links"][0].get_visible() for s in ex.snakes][:6] == [True] * 5 + [False]
+    assert [s.links[0].get_visible() for s in ex.snakes][:6] == [True] * 5 + [False]
     np.testing.assert_allclose(ex.cycle_markers.get_data()[0][-1], 5 * 0.6162416739, atol=1e-7)
     ex.set(cycles=3.0)
 
@@ -86,8 +86,8 @@ def test_a_gait_that_cannot_be_simulated_is_reported(explorer, monkeypatch):
     ex._cache.clear()
     ex.set(phase=12.0)
     assert ex.model()["trajectory"] is None and "cannot be simulated" in ex.status.value
-    assert not ex.snakes[0]["links"][0].get_visible()
+    assert not ex.snakes[0].links[0].get_visible()
     monkeypatch.undo()
     ex._cache.clear()
     ex.set(phase=25.0)
-    assert ex.snakes[0]["links"][0].get_visible()
+    assert ex.snakes[0].links[0].get_visible()

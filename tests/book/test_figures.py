@@ -46,3 +46,34 @@ def test_jshtml_strips_the_font_awesome_cdn_link():
 
     with pytest.raises(ValueError, match="'alt' must be a non-empty"):
         jshtml(anim, alt=" ")
+
+
+def test_jshtml_stores_every_frame_as_a_palette_png_that_looks_the_same():
+    import base64
+    import io
+    import re
+
+    import matplotlib.pyplot as plt
+    import pytest
+    from matplotlib import animation
+    from PIL import Image
+
+    fig, ax = plt.subplots(figsize=(3, 2), dpi=60)
+    (line,) = ax.plot([0, 1], [0, 1], lw=3)
+    anim = animation.FuncAnimation(fig, lambda i: line.set_ydata([0, 1 - i]), frames=3)
+    light, full = jshtml(anim, alt="a line"), jshtml(anim, alt="a line", colors=None)
+    plt.close(fig)
+
+    def frames(html):
+        found = re.findall(r'frames\[\d+\] = "data:image/png;base64,([^"]*)"', html)
+        return [Image.open(io.BytesIO(base64.b64decode(f.replace("\\\n", "")))) for f in found]
+
+    light_frames, full_frames = frames(light), frames(full)
+    assert len(light_frames) == len(full_frames) == 3
+    assert all(f.mode == "P" and len(f.getcolors(256)) <= 64 for f in light_frames)
+    assert len(light) < len(full)
+    for a, b in zip(light_frames, full_frames):
+        diff = np.abs(np.asarray(a.convert("RGB"), float) - np.asarray(b.convert("RGB"), float))
+        assert diff.mean() < 2.0   # out of 255: the same picture
+    with pytest.raises(ValueError, match="'colors' must be an integer in 2..256"):
+        jshtml(anim, alt="a line", colors=1000)

@@ -11,8 +11,8 @@ import numpy as np
 import pytest
 
 from geomech import manifolds
-from geomech_book.figures.manifolds import figure1, figure2, figure3, tangent_bundle_circle
-from geomech_book.explorers.manifolds import MAJOR, MINOR
+from geomech_book.demos import manifolds as manifold_demos
+from geomech_book.figures.manifolds import MAJOR, MINOR, figure1, figure2, figure3, tangent_bundle_circle
 
 
 @pytest.fixture(autouse=True)
@@ -55,11 +55,11 @@ def test_figure2_draws_the_configuration_on_the_line_and_on_the_circle():
     assert fig.configurations == {"prismatic": -0.7, "revolute": 2.2}
     np.testing.assert_allclose(fig.block_centre, [-0.7, 0.0])
     np.testing.assert_allclose(fig.link_tip, 1.2 * np.array([np.cos(2.2), np.sin(2.2)]))
-    np.testing.assert_allclose(fig.points["S1"], manifolds.circle_point(2.2))
+    np.testing.assert_allclose(fig.points["S1"], manifold_demos.circle_point(2.2))
     x, y = fig.markers["R1"].get_data()
     assert (x[0], y[0]) == (-0.7, 0)
     x, y = fig.markers["S1"].get_data()
-    np.testing.assert_allclose([x[0], y[0]], manifolds.circle_point(2.2))
+    np.testing.assert_allclose([x[0], y[0]], manifold_demos.circle_point(2.2))
     # theta + 2 pi is the same point of S^1
     np.testing.assert_allclose(figure2(theta=2.2 + 2 * np.pi).points["S1"], fig.points["S1"], atol=1e-12)
     with pytest.raises(ValueError, match="'s' must lie in"):
@@ -68,11 +68,11 @@ def test_figure2_draws_the_configuration_on_the_line_and_on_the_circle():
 
 def test_figure3_marks_the_embedded_configurations():
     fig = figure3(cylinder=(-0.4, 2.0), torus=(1.0, -2.0), sphere_latlon=(0.2, 0.3))
-    np.testing.assert_allclose(fig.points["cylinder"], manifolds.cylinder_point([-0.4, 2.0]))
+    np.testing.assert_allclose(fig.points["cylinder"], manifold_demos.cylinder_point([-0.4, 2.0]))
     np.testing.assert_allclose(fig.points["torus"], manifolds.torus_point([1.0, -2.0], MAJOR, MINOR))
     u = manifolds.SphericalChart().point([0.2, 0.3])
     np.testing.assert_allclose(fig.points["sphere"], u)
-    np.testing.assert_allclose(fig.mechanisms["arm"], manifolds.TwoLinkArm(1.0, 0.7).joint_positions([1.0, -2.0]))
+    np.testing.assert_allclose(fig.mechanisms["arm"], manifold_demos.TwoLinkArm(1.0, 0.7).joint_positions([1.0, -2.0]))
     np.testing.assert_allclose(fig.mechanisms["pendulum_tip"], u)
     pin, tip = fig.mechanisms["slider_revolute"]
     np.testing.assert_allclose(pin, [-0.4, 0.0])
@@ -92,6 +92,6 @@ def test_tangent_bundle_figure_projects_w_to_its_base_point():
     np.testing.assert_allclose(fig.projection, [1.0])
     # the vector drawn in the plane is v d/dtheta, tangent to the circle at theta
     np.testing.assert_allclose(fig.ambient_vector, -0.5 * np.array([-np.sin(1.0), np.cos(1.0)]))
-    assert abs(np.dot(fig.ambient_vector, manifolds.circle_point(1.0))) < 1e-15
+    assert abs(np.dot(fig.ambient_vector, manifold_demos.circle_point(1.0))) < 1e-15
     with pytest.raises(ValueError, match="'n_fibres' must be a positive integer"):
         tangent_bundle_circle(n_fibres=0)

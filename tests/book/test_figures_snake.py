@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 import geomech
+from geomech_book.figures import snake_frames
 from geomech.locomotion import connection_fields
 from geomech_book.demos import motion as motion_demos
 from geomech_book.figures import snake_gaits as gait_figures
@@ -98,24 +99,25 @@ def test_shapes_at_points():
         np.testing.assert_allclose(d["alpha"], gait.alpha(np.arange(5) * np.pi / 2), atol=1e-12)
         for c in range(4):
             ax = fig.axes[4 * r + c]
-            seg = gait_figures.snake_segments(PAPER, d["alpha"][c])
-            for link in seg["links"]:
+            for link in snake_frames.link_segments(PAPER, d["alpha"][c]):
                 assert _has_line(ax, link)
         # point 5 has the shape of point 1
-        np.testing.assert_allclose(d["segments"][4]["links"], d["segments"][0]["links"], atol=1e-12)
+        np.testing.assert_allclose(d["segments"][4], d["segments"][0], atol=1e-12)
 
 
-def test_snake_segments_geometry():
-    seg = gait_figures.snake_segments(PAPER, [0.3, -0.4], geomech.SE2.from_xy_theta(1.0, 2.0, 0.5))
-    fr = PAPER.frames([0.3, -0.4], geomech.SE2.from_xy_theta(1.0, 2.0, 0.5))
-    np.testing.assert_allclose(seg["links"][0], [fr["f1"].translation(), fr["h1"].translation()])
-    np.testing.assert_allclose(seg["joints"][1], fr["h3"].translation(), atol=1e-12)
-    # wheels across the link centres, along the axles (the links' y axes)
-    w = seg["wheels"][2]
-    np.testing.assert_allclose(w.mean(axis=0), fr["g3"].translation(), atol=1e-12)
-    np.testing.assert_allclose(np.dot(w[1] - w[0], fr["g3"].rotation_matrix()[:, 0]), 0.0, atol=1e-12)
+def test_link_segments_geometry():
+    g = geomech.SE2.from_xy_theta(1.0, 2.0, 0.5)
+    links = snake_frames.link_segments(PAPER, [0.3, -0.4], g)
+    fr = PAPER.frames([0.3, -0.4], g)
+    assert links.shape == (3, 2, 2)
+    np.testing.assert_allclose(links[0], [fr["f1"].translation(), fr["h1"].translation()])
+    np.testing.assert_allclose(links[2, 1], fr["h3"].translation(), atol=1e-12)   # joint 2 = h3 = f2
+    np.testing.assert_allclose(links[1, 0], links[2, 1], atol=1e-12)
+    np.testing.assert_allclose(np.linalg.norm(links[:, 1] - links[:, 0], axis=-1), PAPER.link_lengths)
     with pytest.raises(ValueError, match="'alpha' must have shape"):
-        gait_figures.snake_segments(PAPER, [0.1])
+        snake_frames.link_segments(PAPER, [0.1])
+    with pytest.raises(TypeError, match="'snake'"):
+        snake_frames.link_segments("snake", [0.1, 0.2])
 
 
 def test_height_functions_figure():
@@ -137,12 +139,12 @@ def test_figure13():
         np.testing.assert_allclose(d["poses"].as_matrix(), ref.link_poses[idx].as_matrix(), atol=1e-12)
         for k in range(5):
             seg = d["segments"][k]
-            np.testing.assert_allclose(seg["links"], gait_figures.snake_segments(PAPER, ref.alpha[idx[k]], ref.g[idx[k]])["links"])
-            shifted = seg["links"][1] + np.array([0.0, d["row_offsets"][k]])
+            np.testing.assert_allclose(seg, snake_frames.link_segments(PAPER, ref.alpha[idx[k]], ref.g[idx[k]]))
+            shifted = seg[1] + np.array([0.0, d["row_offsets"][k]])
             assert _has_line(ax, shifted)  # the middle link, drawn in its row
         np.testing.assert_allclose(d["row_offsets"], -0.9 * np.arange(5))
         # point 5 = point 1 displaced by the net displacement (theta = 0)
-        np.testing.assert_allclose(d["segments"][4]["links"] - d["segments"][0]["links"],
+        np.testing.assert_allclose(d["segments"][4] - d["segments"][0],
                                    np.broadcast_to(ref.net_displacement()[:2], (3, 2, 2)), atol=1e-9)
 
 
@@ -193,8 +195,6 @@ def test_lateral_velocities_input():
         motion_demos.convergence_study(PAPER, geomech.paper_gait(), steps=(16,))
     with pytest.raises(ValueError, match="'reference_steps' must exceed"):
         motion_demos.convergence_study(PAPER, geomech.paper_gait(), steps=(16, 32), reference_steps=32)
-    with pytest.raises(ValueError, match="'periods' must be a positive integer"):
-        motion_demos.lie_euler(PAPER, geomech.paper_gait(), 16, periods=0)
 
 
 def test_multi_cycle_figure_for_five_links():
@@ -215,8 +215,8 @@ def test_crawl_animation_is_small_and_follows_the_motion():
     anim._func(4)  # draw frame 4
     tr = d["trajectory"]
     i = d["frame_index"][4]
-    seg = gait_figures.snake_segments(PAPER, tr.alpha[i], tr.g[i])
-    np.testing.assert_allclose(np.asarray(d["artists"]["links"][1].get_xydata()), seg["links"][1], atol=1e-12)
+    links = snake_frames.link_segments(PAPER, tr.alpha[i], tr.g[i])
+    np.testing.assert_allclose(np.asarray(d["artists"].links[1].get_xydata()), links[1], atol=1e-12)
     np.testing.assert_allclose(d["path"].get_xdata(), tr.x[: i + 1])
     html = jshtml(anim, alt="the snake crawling")
     assert len(html) < 1_000_000

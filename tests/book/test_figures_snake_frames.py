@@ -137,7 +137,9 @@ def test_determinant_map_is_the_paper_D_and_masks_the_diagonal():
     fig = snake_connection.determinant_map(n=41)
     grid = fig.grid
     a1, a2 = np.meshgrid(grid, grid)
-    D_sym = sp.lambdify((snake_symbolic.alpha1, snake_symbolic.alpha2), snake_symbolic.paper_D(), "numpy")(a1, a2)
+    # the paper's D of eq. (120): det(omega_xi) = (L/2) D
+    D_paper = sp.simplify(2 * snake_symbolic.constraint_determinant() / snake_symbolic.L)
+    D_sym = sp.lambdify((snake_symbolic.alpha1, snake_symbolic.alpha2), D_paper, "numpy")(a1, a2)
     finite = np.isfinite(fig.D)
     np.testing.assert_allclose(fig.D[finite], D_sym[finite], atol=1e-12)
     assert np.array_equal(~finite, np.eye(41, dtype=bool))  # NaN exactly on the diagonal
@@ -170,3 +172,33 @@ def test_doctests_of_figure_modules():
     for module in (snake_frames, snake_connection):
         failures, _ = doctest.testmod(module, optionflags=doctest.NORMALIZE_WHITESPACE)
         assert failures == 0, module.__name__
+
+
+@pytest.mark.parametrize("alpha, alpha_dot", [(snake_frames.PUSH_ALPHA, snake_frames.PUSH_ALPHA_DOT),
+                                              ((0.3, -0.2), (-0.4, 1.1)), ((-0.9, 0.2), (0.7, 0.3))])
+def test_wheel_push_figure_draws_wheel_velocities_the_constraints_allow(alpha, alpha_dot):
+    snake = KinematicSnake.paper()
+    d = snake_frames.wheel_push_figure(snake, alpha, alpha_dot).data
+    np.testing.assert_allclose(d["xi"], snake.body_velocity(alpha, alpha_dot), atol=1e-12)
+    along, across = d["along"], d["across"]
+    np.testing.assert_allclose(np.einsum("wi,wi->w", along, across), 0.0, atol=1e-12)
+    moving, held = d["drawn"]["moving"], d["drawn"]["held"]
+    np.testing.assert_allclose(moving, d["moving"]["world"], atol=1e-12)
+    np.testing.assert_allclose(held, d["held"]["world"], atol=1e-12)
+    # drawn wheel velocities have zero lateral component in their link frame (paper eq. (118)) ...
+    np.testing.assert_allclose(np.einsum("wi,wi->w", moving, across), 0.0, atol=1e-12)
+    # ... while bending with the body held still would make the outer wheels slide sideways
+    assert np.abs(np.einsum("wi,wi->w", held, across)[[0, 2]]).min() > 1e-3
+    # the difference is the rigid motion xi of the body frame (here the world frame) at each wheel
+    p, xi = d["moving"]["points"], d["xi"]
+    rigid = np.column_stack([xi[0] - xi[2] * p[:, 1], xi[1] + xi[2] * p[:, 0]])
+    np.testing.assert_allclose(moving - held, rigid, atol=1e-12)
+
+
+def test_wheel_push_figure_pushes_the_paper_snake_forward_and_checks_its_arguments():
+    xi = snake_frames.wheel_push_figure().data["xi"]
+    assert xi[0] > 0.5 and abs(xi[1]) < 1e-12
+    with pytest.raises(TypeError, match="'snake'"):
+        snake_frames.wheel_push_figure("snake")
+    with pytest.raises(ValueError, match="'alpha_dot'"):
+        snake_frames.wheel_push_figure(None, (0.3, -0.2), (1.0, 2.0, 3.0))

@@ -80,8 +80,8 @@ def test_frozen_shape_motion_is_a_rotation_about_the_meeting_point(a):
     xi = snake_geometry.frozen_shape_motion(snake, [a, a])
     np.testing.assert_allclose(snake.pfaffian([a, a])[:, :3] @ xi, 0.0, atol=1e-12)
     assert abs(np.linalg.norm(xi) - 1) < 1e-12 and xi[2] > 0
-    np.testing.assert_allclose(snake_geometry.instantaneous_centre(xi), snake_geometry.axle_intersections(snake, [a, a])[(1, 3)],
-                               atol=1e-9)
+    np.testing.assert_allclose(snake_geometry.frozen_shape_centre(snake, [a, a]),
+                               snake_geometry.axle_intersections(snake, [a, a])[(1, 3)], atol=1e-9)
     v = snake_geometry.wheel_velocities(snake, [a, a], xi, [0.0, 0.0])
     np.testing.assert_allclose(v["lateral"], 0.0, atol=1e-12)
 
@@ -93,15 +93,17 @@ def test_frozen_shape_motion_refuses_regular_shapes():
         snake_geometry.frozen_shape_motion(KinematicSnake([1, 1, 1, 1]), [0.1, 0.1, 0.1])
 
 
-def test_instantaneous_centre_has_zero_velocity(rng):
-    xi = rng.normal(size=(30, 3))
-    c = snake_geometry.instantaneous_centre(xi)
-    # velocity of a body point p under body twist (vx, vy, w): (vx - w p_y, vy + w p_x)
-    v = np.stack([xi[:, 0] - xi[:, 2] * c[:, 1], xi[:, 1] + xi[:, 2] * c[:, 0]], axis=-1)
-    np.testing.assert_allclose(v, 0.0, atol=1e-9)
-    assert np.all(np.isnan(snake_geometry.instantaneous_centre([1.0, 0.0, 0.0])))
+def test_frozen_shape_centre_is_the_instantaneous_centre_at_the_body_pose():
+    snake = KinematicSnake.paper()
     g = SE2.from_xy_theta(1.0, 2.0, 0.3)
-    np.testing.assert_allclose(snake_geometry.instantaneous_centre(xi[0], g), g @ c[0], atol=ATOL)
+    c_body = snake_geometry.frozen_shape_centre(snake, [0.7, 0.7])
+    np.testing.assert_allclose(snake_geometry.frozen_shape_centre(snake, [0.7, 0.7], g), g @ c_body, atol=ATOL)
+    xi = snake_geometry.frozen_shape_motion(snake, [0.7, 0.7])
+    # the body point at the centre does not move: (vx - w p_y, vy + w p_x) = 0
+    np.testing.assert_allclose([xi[0] - xi[2] * c_body[1], xi[1] + xi[2] * c_body[0]], 0.0, atol=1e-12)
+    assert snake_geometry.frozen_shape_centre(snake, [0.0, 0.0]) is None   # straight: a translation
+    with pytest.raises(TypeError, match="'g_body'"):
+        snake_geometry.frozen_shape_centre(snake, [0.7, 0.7], (1, 2, 3))
 
 
 @pytest.mark.parametrize("name", sorted(SNAKES))
@@ -156,8 +158,6 @@ def test_bad_input_names_the_argument():
         snake_geometry.body_jacobians_by_finite_differences(snake, [[0, 0]])
     with pytest.raises(ValueError, match="exactly three wheels"):
         snake_geometry.axle_line_determinant(KinematicSnake([1, 1, 1, 1]), [0, 0, 0])
-    with pytest.raises(ValueError, match="'xi'"):
-        snake_geometry.instantaneous_centre([1.0, 2.0])
 
 
 def test_parallel_lines_and_collinear_points_give_nan():

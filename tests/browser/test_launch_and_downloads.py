@@ -3,7 +3,7 @@
 * The built book (``_build/html``, made by ``make book`` or ``make book-stored``): every
   page of the table of contents offers its notebook (``.ipynb``) and its MyST Markdown twin
   (``.md``) for download, both files exist, and the twin holds the same cells as the page's
-  source (book/_ext/geomech_book.py writes it with jupytext). The launch and repository
+  source (book/_ext/book_pages.py writes it with jupytext). The launch and repository
   buttons appear exactly when ``_config.yml`` names a repository.
 * A small build of three pages with a sample repository and a sample JupyterHub: every
   notebook page links to Binder, the JupyterHub and Colab at the notebook's path in that
@@ -92,7 +92,7 @@ def sample_build(tmp_path_factory):
     config["repository"]["url"] = SAMPLE_REPOSITORY
     config["launch_buttons"]["jupyterhub_url"] = SAMPLE_HUB
     config["execute"]["execute_notebooks"] = "off"
-    config["sphinx"]["local_extensions"] = {"geomech_book": str(ROOT / "book" / "_ext")}
+    config["sphinx"]["local_extensions"] = {"book_pages": str(ROOT / "book" / "_ext")}
     config["bibtex_bibfiles"] = [str(ROOT / b) for b in config["bibtex_bibfiles"]]
     (tmp / "_config.yml").write_text(yaml.safe_dump(config, sort_keys=False))
     toc = {"format": "jb-book", "root": SAMPLE_PAGES[0], "chapters": [{"file": f} for f in SAMPLE_PAGES[1:]]}

@@ -353,3 +353,27 @@ def test_page(rel: str, server: str, browser) -> None:
     if rec.console_errors:
         problems.append("console errors:\n" + _bullets(rec.console_errors))
     assert not problems, f"{rel}:\n" + "\n".join(problems)
+
+
+PAGE_BUDGET_BYTES = 1_000_000  # issue 13: a chapter page, its images included, loads on a slow link
+
+
+def _page_weight(rel: str) -> int:
+    """Bytes of a built page's HTML plus the local images it references (``<img src=...>``)."""
+    path = HTML_DIR / rel
+    html = path.read_text(encoding="utf-8")
+    total = len(html.encode("utf-8"))
+    for src in set(re.findall(r'<img[^>]+src="([^"#?]+)"', html)):
+        if src.startswith(("data:", "http:", "https:")):
+            continue  # inlined (counted in the HTML) or remote (refused by the browser check)
+        image = (path.parent / src).resolve()
+        if image.is_file():
+            total += image.stat().st_size
+    return total
+
+
+@pytest.mark.skipif(not PAGES, reason="book not built (make book)")
+@pytest.mark.parametrize("rel", [p for p in PAGES if p.startswith("book/") and "/api/" not in p])
+def test_every_page_with_its_images_is_at_most_one_megabyte(rel):
+    weight = _page_weight(rel)
+    assert weight <= PAGE_BUDGET_BYTES, f"{rel}: {weight / 1e6:.2f} MB with its images (budget 1 MB)"

@@ -264,15 +264,6 @@ def test_paper_gait_encloses_the_singular_set(phase):
     assert np.abs(ex[:, 2]).max() < 1e-9  # theta: the divergences cancel by the symmetry alpha -> -alpha
 
 
-def test_comparison_table():
-    c = connection_fields.stokes_comparison(PAPER, geomech.paper_gait("25deg"))
-    text = connection_fields.comparison_table({"25 deg": c}, digits=3)
-    assert "| 25 deg | line integral" in text
-    assert "undefined" in text and "0.616" in text and "0.641" in text
-    with pytest.raises(TypeError, match="'comparisons' must be a dict"):
-        connection_fields.comparison_table([c])
-
-
 @pytest.mark.parametrize(
     "call, exc, pattern",
     [
@@ -283,14 +274,13 @@ def test_comparison_table():
          ValueError, "'snake' has no local connection"),
         (lambda: connection_fields.connection_field(PAPER, [0.1, 0.2, 0.3], "x"), ValueError, r"'alpha' must have shape \(\.\.\., 2\)"),
         (lambda: connection_fields.connection_field(PAPER, [0.1, np.nan], "x"), ValueError, "'alpha' contains 1 non-finite"),
-        (lambda: connection_fields.connection_jacobian(PAPER, [0.1, 0.2], step=0), ValueError, "'step' must be a positive number"),
+        (lambda: connection_fields.connection_jacobian(PAPER, [0.1, 0.2], step=0), ValueError, "'step' must be a number between 1e-05 and 0.1 radians"),
         (lambda: connection_fields.signed_area(geomech.FourierGait(np.zeros((3, 3)), period=1.0)), ValueError, "must have 2 shape variables"),
         (lambda: connection_fields.line_integrals("trajectory"), TypeError, "'trajectory' must be a Trajectory"),
         (lambda: connection_fields.magnus_second_order(PAPER.simulate(geomech.paper_gait(), periods=0.5, steps_per_period=64)),
          ValueError, "whole number of periods"),
         (lambda: connection_fields.excised_height_integrals(PAPER, geomech.paper_gait(), [0.0]), ValueError, "'bands' must hold positive"),
         (lambda: connection_fields.stokes_comparison(PAPER, geomech.paper_gait(), steps_per_period=4), ValueError, "'steps_per_period' must be an integer >= 8"),
-        (lambda: connection_fields.comparison_table({"a": 1}), TypeError, "'comparisons' must be a dict"),
     ],
 )
 def test_bad_input_is_refused(call, exc, pattern):

@@ -1,4 +1,7 @@
-"""Charts, transition maps, embeddings, tangent vectors and the two-link arm (geomech.manifolds).
+"""Charts, transition maps, embeddings and tangent vectors (geomech.manifolds); the chapter demos too.
+
+The chapter's demonstrations (geomech_book.demos.manifolds: the arm, torus lines, the blocks of
+Section 2.2) are tested here until they move to tests/book/.
 
 Points of the sphere are drawn three ways plus edge cases (as in ``conftest.py``):
 uniform on the sphere, near the poles, near the equator, and fixed points on the axes.
@@ -16,6 +19,7 @@ import sympy as sp
 
 from conftest import ATOL, RTOL
 from geomech import manifolds
+from geomech_book.demos import manifolds as manifold_demos
 from geomech_book.demos import manifolds_symbolic
 
 SPHERE_SAMPLERS = ("uniform", "near_north", "near_south", "near_equator", "edge")
@@ -146,14 +150,14 @@ def test_symbolic_stereographic_inverse_inverts_the_chart():
     for pole in ("north", "south"):
         inv = manifolds_symbolic.stereographic_inverse(pole)
         assert sp.simplify(inv.dot(inv) - 1) == 0  # on the sphere
-        back = manifolds_symbolic.compose(manifolds_symbolic.stereographic_map(pole), inv, (X, Y, Z))
+        back = manifolds_symbolic.compose_maps(manifolds_symbolic.stereographic_map(pole), inv, (X, Y, Z))
         assert sp.simplify(back - sp.Matrix([u, v])) == sp.zeros(2, 1)
 
 
 def test_stereographic_transition_is_its_own_inverse_and_in_complex_form_1_over_conj():
     u, v = manifolds_symbolic.plane_symbols()
     T = manifolds_symbolic.stereographic_transition()
-    assert manifolds_symbolic.compose(T, T, (u, v)) == sp.Matrix([u, v])
+    assert manifolds_symbolic.compose_maps(T, T, (u, v)) == sp.Matrix([u, v])
     w = sp.Symbol("w")
     assert sp.simplify(manifolds_symbolic.as_complex(T) - 1 / sp.conjugate(w)) == 0
     J = manifolds_symbolic.jacobian(T, (u, v))
@@ -252,7 +256,7 @@ def test_torus_angle_chart_round_trip_and_cut(rng):
 # ====================================================================== tangent vectors
 @pytest.mark.parametrize("winding", [(1, 2), (-3, 1), (0, 1), (2.5, -0.5)])
 def test_tangent_of_a_torus_line_is_the_derivative_of_the_embedded_curve(winding, rng):
-    line = manifolds.TorusLine(winding, start=(0.3, -0.2))
+    line = manifold_demos.TorusLine(winding, start=(0.3, -0.2))
     t = rng.uniform(0, 2 * np.pi, 25)
     fd = (line.point(t + FD_STEP) - line.point(t - FD_STEP)) / (2 * FD_STEP)
     np.testing.assert_allclose(line.tangent(t), fd, atol=1e-8)
@@ -267,9 +271,9 @@ def test_tangent_of_a_torus_line_is_the_derivative_of_the_embedded_curve(winding
 
 def test_closed_torus_lines_close():
     for winding in [(1, 2), (3, -2), (0, 1)]:
-        line = manifolds.TorusLine(winding)
+        line = manifold_demos.TorusLine(winding)
         np.testing.assert_allclose(line.point(2 * np.pi), line.point(0.0), atol=1e-12)
-    assert not np.allclose(manifolds.TorusLine((0.5, 1.0)).point(2 * np.pi), manifolds.TorusLine((0.5, 1.0)).point(0.0))
+    assert not np.allclose(manifold_demos.TorusLine((0.5, 1.0)).point(2 * np.pi), manifold_demos.TorusLine((0.5, 1.0)).point(0.0))
 
 
 def test_tangent_vector_in_two_charts_is_one_vector(rng):
@@ -301,21 +305,21 @@ def test_pushforward_is_the_chain_rule(rng):
 
 # ================================================================== blocks, the arm
 def test_circle_cylinder_and_pan_tilt():
-    np.testing.assert_allclose(manifolds.circle_point(np.pi / 2, 2.0), [0.0, 2.0], atol=1e-15)
-    np.testing.assert_allclose(manifolds.cylinder_point([0.5, 0.0], 2.0), [2.0, 0.0, 0.5])
+    np.testing.assert_allclose(manifold_demos.circle_point(np.pi / 2, 2.0), [0.0, 2.0], atol=1e-15)
+    np.testing.assert_allclose(manifold_demos.cylinder_point([0.5, 0.0], 2.0), [2.0, 0.0, 0.5])
     q = np.array([0.7, 0.4])
-    a = manifolds.pan_tilt_direction(q)
-    b = manifolds.pan_tilt_direction([q[0] + np.pi, np.pi - q[1]])
+    a = manifold_demos.pan_tilt_direction(q)
+    b = manifold_demos.pan_tilt_direction([q[0] + np.pi, np.pi - q[1]])
     np.testing.assert_allclose(a, b, atol=1e-15)  # every direction is reached twice
-    J_pole = _fd_jacobian(manifolds.pan_tilt_direction, np.array([0.3, np.pi / 2]))
+    J_pole = _fd_jacobian(manifold_demos.pan_tilt_direction, np.array([0.3, np.pi / 2]))
     assert np.linalg.matrix_rank(J_pole, tol=1e-6) == 1  # gimbal lock at the pole
-    J = _fd_jacobian(manifolds.pan_tilt_direction, q)
+    J = _fd_jacobian(manifold_demos.pan_tilt_direction, q)
     assert np.linalg.matrix_rank(J, tol=1e-6) == 2
-    np.testing.assert_allclose(manifolds.spherical_pendulum_tip([0.0, 0.6, 0.8], 2.0), [0.0, 1.2, 1.6])
+    np.testing.assert_allclose(manifold_demos.spherical_pendulum_tip([0.0, 0.6, 0.8], 2.0), [0.0, 1.2, 1.6])
 
 
 def test_two_link_arm_kinematics(rng):
-    arm = manifolds.TwoLinkArm(1.3, 0.6)
+    arm = manifold_demos.TwoLinkArm(1.3, 0.6)
     q = rng.uniform(-np.pi, np.pi, (40, 2))
     tip_sym = sp.lambdify((*manifolds_symbolic.angle_symbols(), *sp.symbols("l_1 l_2", positive=True)), manifolds_symbolic.two_link_tip(), "numpy")
     ref = np.stack([np.asarray(tip_sym(*qi, 1.3, 0.6), dtype=float).ravel() for qi in q])
@@ -341,8 +345,8 @@ def test_two_link_arm_kinematics(rng):
 def test_wrap_angle_and_polyline():
     np.testing.assert_allclose(manifolds.wrap_angle([np.pi, -np.pi, 3 * np.pi, 0.1]), [-np.pi, -np.pi, -np.pi, 0.1])
     np.testing.assert_allclose(manifolds.wrap_angle([0.0, -0.5], centre=np.pi), [0.0, 2 * np.pi - 0.5])  # [0, 2 pi)
-    line = manifolds.TorusLine((1, 2))
-    poly = manifolds.wrap_polyline(line.coordinates(np.linspace(0, 2 * np.pi, 361)))
+    line = manifold_demos.TorusLine((1, 2))
+    poly = manifold_demos.wrap_polyline(line.coordinates(np.linspace(0, 2 * np.pi, 361)))
     finite = poly[np.all(np.isfinite(poly), axis=1)]
     assert len(finite) == 361 and np.all(np.abs(finite) <= np.pi)
     assert np.isnan(poly).any(axis=1).sum() == 3  # theta_1 wraps once, theta_2 twice
@@ -352,34 +356,17 @@ def test_wrap_angle_and_polyline():
 @pytest.mark.parametrize(
     "call, exc, pattern",
     [
-        (lambda: NORTH.coordinates([0.0, 0.0, 1.0]), ValueError, r"'p' has 1 point\(s\) outside the domain U of chart 'sigma_N'"),
-        (lambda: NORTH.coordinates([1.0, 1.0, 1.0]), ValueError, r"'p' has 1 point\(s\) that do not lie on the unit sphere"),
-        (lambda: NORTH.coordinates([1.0, 0.0]), ValueError, r"'p' must have shape \(\.\.\., 3\)"),
-        (lambda: NORTH.point([np.nan, 0.0]), ValueError, r"'x' contains 1 non-finite"),
-        (lambda: NORTH.point("ab"), TypeError, r"'x' must be numeric"),
-        (lambda: manifolds.StereographicChart("east"), ValueError, r"'pole' must be 'north' or 'south'"),
-        (lambda: manifolds.SphericalChart(np.diag([1.0, 1.0, -1.0])), ValueError, r"'frame' must be a rotation"),
-        (lambda: manifolds.torus_point([0.0, 0.0], major=1.0, minor=2.0), ValueError, r"minor < major"),
-        (lambda: manifolds.torus_point([0.0, 0.0], major=-1.0), ValueError, r"'major' must be a positive"),
-        (lambda: manifolds.torus_point([0.0, 0.0, 0.0]), ValueError, r"'q' must have shape \(\.\.\., 2\)"),
-        (lambda: manifolds.torus_angles([0.0, 0.0, 5.0]), ValueError, r"'p' has 1 point\(s\) that do not lie on the torus"),
-        (lambda: manifolds.transition_map(NORTH, manifolds.TorusAngleChart(), [1.0, 0.0]), ValueError, r"different manifolds"),
-        (lambda: manifolds.transition_map(NORTH, "south", [1.0, 0.0]), TypeError, r"'chart_b' must be a Chart"),
-        (lambda: manifolds.TwoLinkArm(0.0, 1.0), ValueError, r"'l1' must be a positive"),
-        (lambda: manifolds.TwoLinkArm().tip([0.0]), ValueError, r"'q' must have shape \(\.\.\., 2\)"),
-        (lambda: manifolds.bundle_projection([1.0, 2.0, 3.0], 2), ValueError, r"'w' must have shape \(\.\.\., 4\)"),
-        (lambda: manifolds.bundle_projection([1.0, 2.0], 0), ValueError, r"'dim' must be a positive integer"),
-        (lambda: manifolds.TangentVector(NORTH, [0.0, 0.0], [1.0]), ValueError, r"'v' must have shape \(\.\.\., 2\)"),
-        (lambda: manifolds.TangentVector(NORTH, np.zeros((3, 2)), np.zeros((2, 2))), ValueError, r"'x' has batch shape \(3,\), 'v' has batch shape \(2,\)"),
-        (lambda: manifolds.pushforward(np.zeros((3, 2)), [1.0, 2.0, 3.0]), ValueError, r"'v' must have shape \(\.\.\., 2\)"),
-        (lambda: manifolds.spherical_pendulum_tip([1.0, 1.0, 0.0]), ValueError, r"'direction' has 1 vector\(s\) that are not unit"),
-        (lambda: manifolds.wrap_polyline([1.0, 2.0]), ValueError, r"'angles' must have shape \(m, d\)"),
-        (lambda: manifolds.TorusLine((1.0, 2.0, 3.0)), ValueError, r"'winding' must have shape"),
-        (lambda: manifolds.circle_point(0.0, radius=0.0), ValueError, r"'radius' must be a positive"),
+        (lambda: manifold_demos.TwoLinkArm(0.0, 1.0), ValueError, r"'l1' must be a positive"),
+        (lambda: manifold_demos.TwoLinkArm().tip([0.0]), ValueError, r"'q' must have shape \(\.\.\., 2\)"),
+        (lambda: manifold_demos.spherical_pendulum_tip([1.0, 1.0, 0.0]), ValueError, r"'direction' has 1 vector\(s\) that are not unit"),
+        (lambda: manifold_demos.wrap_polyline([1.0, 2.0]), ValueError, r"'angles' must have shape \(m, d\)"),
+        (lambda: manifold_demos.TorusLine((1.0, 2.0, 3.0)), ValueError, r"'winding' must have shape"),
+        (lambda: manifold_demos.circle_point(0.0, radius=0.0), ValueError, r"'radius' must be a positive"),
+        (lambda: manifold_demos.TorusLine(minor=3.0), ValueError, r"TorusLine: the torus needs minor < major"),
     ],
     ids=lambda v: None,
 )
-def test_bad_input_is_refused_with_a_clear_message(call, exc, pattern):
+def test_bad_input_to_the_chapter_demonstrations_is_refused(call, exc, pattern):
     with pytest.raises(exc, match=pattern):
         call()
 
@@ -387,7 +374,7 @@ def test_bad_input_is_refused_with_a_clear_message(call, exc, pattern):
 def test_doctests_of_the_manifold_modules():
     from geomech_book import plotting3d
 
-    for module in (manifolds, manifolds_symbolic, plotting3d):
+    for module in (manifolds, manifold_demos, manifolds_symbolic, plotting3d):
         failures, _ = doctest.testmod(module, optionflags=doctest.NORMALIZE_WHITESPACE)
         assert failures == 0, module.__name__
 

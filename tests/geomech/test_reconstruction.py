@@ -14,9 +14,13 @@ PAPER = geomech.KinematicSnake.paper()
 
 def test_lie_euler_steps_are_exponentials_of_the_body_velocity():
     g0 = SE2.from_xy_theta(0.5, -1.0, 0.3)
-    poses = motion_demos.lie_euler(PAPER, geomech.paper_gait(), 32, g0=g0)
-    tr = PAPER.simulate(geomech.paper_gait(), steps_per_period=32, g0=g0)
+    gait = geomech.paper_gait()
+    tr = PAPER.simulate(gait, steps_per_period=32, g0=g0)
+    xi_fun = lambda t: geomech.locomotion.reconstruction.body_velocity_along(PAPER, gait, t)  # noqa: E731
+    t, poses, theta = geomech.integrators.lie_euler(xi_fun, 0.0, gait.period, 32, g0=g0)
     h = tr.t[1] - tr.t[0]
+    np.testing.assert_allclose(t, tr.t, rtol=0, atol=1e-14)
+    np.testing.assert_allclose(theta[1:] - theta[:-1], h * tr.xi[:-1, 2], atol=1e-14)
     assert poses.batch_shape == (33,)
     assert poses[0].allclose(g0)
     for n in (0, 7, 31):
@@ -67,3 +71,14 @@ def test_cycle_poses():
         motion_demos.cycle_poses(PAPER.simulate(geomech.paper_gait(), periods=1.5, steps_per_period=64))
     with pytest.raises(TypeError, match="'trajectory' must be a Trajectory"):
         motion_demos.cycle_poses(None)
+
+
+def test_comparison_table():
+    c = geomech.locomotion.connection_fields.stokes_comparison(PAPER, geomech.paper_gait("25deg"))
+    text = motion_demos.comparison_table({"25 deg": c}, digits=3)
+    assert "| 25 deg | line integral" in text
+    assert "undefined" in text and "0.616" in text and "0.641" in text
+    with pytest.raises(TypeError, match="'comparisons' must be a dict"):
+        motion_demos.comparison_table([c])
+    with pytest.raises(TypeError, match="'comparisons' must be a dict"):
+        motion_demos.comparison_table({"a": 1})

@@ -71,7 +71,9 @@ def test_numeric_connection_equals_symbolic_and_printed_119(rng):
     from geomech.symbolic import snake as snake_symbolic
 
     f = sp.lambdify((snake_symbolic.L, snake_symbolic.alpha1, snake_symbolic.alpha2), snake_symbolic.connection(), "numpy")
-    printed = {e["number"]: e for e in snake_symbolic.printed_equations()}
+    from geomech_book import paper
+
+    printed = {n: {"printed": paper.get(n).printed} for n in ("(119)", "(120)")}
     fp = sp.lambdify((snake_symbolic.L, snake_symbolic.alpha1, snake_symbolic.alpha2), printed["(119)"]["printed"], "numpy")
     fd = sp.lambdify((snake_symbolic.alpha1, snake_symbolic.alpha2), printed["(120)"]["printed"], "numpy")
     for _ in range(8):
@@ -191,3 +193,27 @@ def test_hatton_convention_matches_sysplotter_three_link_formula(rng):
             ref = Rh * np.array([[Rh + Lh * np.cos(a2), Rh + Lh * np.cos(a1)], [0, 0], [np.sin(a2), np.sin(a1)]])
             ref /= Rh * (np.sin(a1) - np.sin(a2)) + Lh * np.sin(a1 - a2)
             np.testing.assert_allclose(connection_to_hatton(snake.connection(a)), ref, rtol=1e-12, atol=1e-15)
+
+
+@pytest.mark.parametrize("lengths, body, wheels", [([1.0, 1.0, 1.0], 2, (1, 2, 3)), ([0.7, 1.3, 0.9, 1.1], 2, (1, 3, 4)),
+                                                   ([1.0, 2.0, 0.5, 1.5, 1.0], 3, (1, 3, 5)), ([1.0, 1.0, 1.0], 1, (1, 2, 3))])
+def test_cramers_rule_agrees_with_a_linear_solve(lengths, body, wheels, rng):
+    """numerator / D (Cramer's rule) equals -omega_xi^-1 omega_alpha solved by LAPACK, and omega_xi num = -D omega_alpha."""
+    snake = geomech.KinematicSnake(lengths, body_link=body, wheels=wheels)
+    alpha = rng.uniform(-2.0, 2.0, (50, snake.n_joints))
+    omega = snake.pfaffian(alpha)
+    num, det = snake.connection_parts(alpha)
+    ok = np.abs(det) > 1e-3
+    np.testing.assert_allclose(det, np.linalg.det(omega[..., :3]), atol=1e-12)
+    np.testing.assert_allclose(omega[..., :3] @ num, -det[:, None, None] * omega[..., 3:], atol=1e-12)
+    np.testing.assert_allclose(snake.connection(alpha[ok]), np.linalg.solve(omega[ok][..., :3], -omega[ok][..., 3:]),
+                               rtol=1e-9, atol=1e-9)
+
+
+def test_link_index_to_hatton():
+    assert link_index_to_hatton(1, 3) == 3
+    np.testing.assert_array_equal(link_index_to_hatton(np.arange(1, 6), 5), [5, 4, 3, 2, 1])
+    with pytest.raises(ValueError, match=r"link_index_to_hatton: argument 'i' must hold link numbers in 1..3"):
+        link_index_to_hatton(4, 3)
+    with pytest.raises(ValueError, match=r"argument 'n_links' must be an integer >= 3"):
+        link_index_to_hatton(1, 2.0)

@@ -80,7 +80,9 @@ def test_frames_match_symbolic_derivation_and_printed_forms(rng):
     names = list(sym)
     args = (snake_symbolic.L, snake_symbolic.x, snake_symbolic.y, snake_symbolic.theta, snake_symbolic.alpha1, snake_symbolic.alpha2)
     f = sp.lambdify(args, [sym[n] for n in names], "numpy")
-    printed = {e["number"]: e for e in snake_symbolic.printed_equations()}
+    from geomech_book import paper
+
+    printed = {n: {"printed_fixed": paper.get(n).printed} for n in ("(104)", "(A22)", "(A24)", "(107)", "(A30)")}
     fp = {k: sp.lambdify(args, printed[k]["printed_fixed"], "numpy") for k in ("(104)", "(A22)", "(A24)", "(107)", "(A30)")}
     for _ in range(5):
         Lv = rng.uniform(0.3, 2.0)

@@ -272,13 +272,13 @@ def test_bad_simulation_input():
         tr.net_displacement()
     with pytest.raises(ValueError, match=r"has 3 shape variable\(s\), but this 3-link snake has 2 joints"):
         PAPER.simulate(geomech.FourierGait(np.zeros((3, 3)), period=1.0))
-    with pytest.raises(TypeError, match=r"'gait' must be a geomech Gait"):
+    with pytest.raises(TypeError, match=r"'gait' must be a Gait"):
         PAPER.simulate(lambda t: t)
     with pytest.raises(ValueError, match=r"'steps_per_period' must be a positive integer"):
         PAPER.simulate(geomech.paper_gait(), steps_per_period=0)
     with pytest.raises(ValueError, match=r"'periods' must be a positive number"):
         PAPER.simulate(geomech.paper_gait(), periods=-1)
-    with pytest.raises(TypeError, match=r"'g0' must be a single SE2"):
+    with pytest.raises(ValueError, match=r"'g0' must be a single SE2"):
         PAPER.simulate(geomech.paper_gait(), g0=SE2.identity((2,)))
     nan_gait = geomech.FunctionGait(lambda t: np.full(t.shape + (2,), np.nan), lambda t: np.zeros(t.shape + (2,)), 2, period=1.0)
     with pytest.raises(ValueError, match=r"'alpha' contains 2050 non-finite"):

@@ -2,7 +2,8 @@
 
 Checked against finite differences of ``g exp(t xi_b)`` acting on body points, against the
 adjoint (the field at the world origin is the linear part of ``Ad_g xi_b``), and against the
-sympy derivations of ``geomech.symbolic.adjoint``; bad input must raise naming the argument.
+sympy derivations of :mod:`geomech.symbolic`; and ``transport`` against finite differences
+of the moved curves ``h g(t)`` and ``g(t) h``. Bad input: ``test_bad_input.py``.
 """
 
 from __future__ import annotations
@@ -177,20 +178,47 @@ def test_derivative_of_Ad_along_g_exp_t_xi_is_Ad_g_ad_xi(rng):
         np.testing.assert_allclose(d, f(t) @ ad(xi), atol=1e-6 * (1 + np.abs(d).max()))
 
 
+# ------------------------------------------------------------------ transport
+def _xy_theta(g: SE2) -> np.ndarray:
+    c, s, x, y = np.moveaxis(g.parameters, -1, 0)
+    return np.stack([x, y, np.arctan2(s, c)], axis=-1)
+
+
+@pytest.mark.parametrize("kind", SAMPLERS)
+@pytest.mark.parametrize("side", velocities.SIDES)
+def test_transport_moves_the_pose_and_the_velocity_of_the_curve(kind, side, rng):
+    g = sample_se2(kind, rng, N)
+    h = sample_se2("uniform", rng, g.batch_shape[0])
+    xi_b = sample_twist("uniform", rng, g.batch_shape[0])
+    pose, velocity = velocities.transport(g, velocities.g_dot_from_body(g, xi_b), h, side)
+    act = (lambda a: h @ a) if side == "left" else (lambda a: a @ h)
+    np.testing.assert_allclose(pose.parameters, act(g).parameters, rtol=RTOL, atol=ATOL)
+    step = 1e-6   # the velocity of the moved curve t -> act(g exp(t xi_b)) at t = 0
+    change = _xy_theta(act(g @ SE2.exp(step * xi_b))) - _xy_theta(act(g @ SE2.exp(-step * xi_b)))
+    change[:, 2] = np.mod(change[:, 2] + np.pi, 2 * np.pi) - np.pi
+    np.testing.assert_allclose(velocity, change / (2 * step), rtol=1e-6, atol=1e-6)
+
+
+@pytest.mark.parametrize("side, keeps", [("left", velocities.body_velocity), ("right", velocities.spatial_velocity)])
+def test_transport_keeps_the_body_or_the_spatial_velocity(side, keeps, rng):
+    g, h = sample_se2("uniform", rng, N), sample_se2("uniform", rng, N)
+    g_dot = rng.normal(size=(N, 3))
+    pose, velocity = velocities.transport(g, g_dot, h, side)
+    np.testing.assert_allclose(keeps(pose, velocity), keeps(g, g_dot), rtol=RTOL, atol=ATOL)
+
+
+def test_velocity_maps_are_inverse_pairs(rng):
+    g = sample_se2("uniform", rng, N)
+    g_dot = rng.normal(size=(N, 3))
+    np.testing.assert_allclose(velocities.g_dot_from_body(g, velocities.body_velocity(g, g_dot)), g_dot, rtol=RTOL, atol=ATOL)
+    np.testing.assert_allclose(velocities.g_dot_from_spatial(g, velocities.spatial_velocity(g, g_dot)), g_dot, rtol=RTOL, atol=ATOL)
+
+
 # ------------------------------------------------------------------ bad input
+# (the library's own entry points are in test_bad_input.py, by kind of input)
 @pytest.mark.parametrize(
     "call, exc, match",
     [
-        (lambda: velocities.velocity_field("g", [0, 0, 1], [0, 0]), TypeError, "'g' must be an SE2"),
-        (lambda: velocities.velocity_field(SE2.identity(), [0, 1], [0, 0]), ValueError, "'xi_b' must have shape"),
-        (lambda: velocities.velocity_field(SE2.identity(), [0, 0, 1], [0, 0, 0]), ValueError, "'points' must have shape"),
-        (lambda: velocities.velocity_field(SE2.identity(), [0, 0, np.nan], [0, 0]), ValueError, "'xi_b' contains"),
-        (lambda: velocities.velocity_field(SE2.identity((3,)), np.zeros((4, 3)), [0, 0]), ValueError, "do not broadcast"),
-        (lambda: velocities.velocity_field(SE2.identity(), [0, 0, 1], "ab"), TypeError, "'points' must be numeric"),
-        (lambda: velocities.body_point_velocity(SE2.identity(), [0, 0, 1], [[0, 0, 0]]), ValueError, "'points_body'"),
-        (lambda: velocities.origin_point_velocity(np.eye(3), [0, 0, 1]), TypeError, "'g' must be an SE2"),
-        (lambda: velocities.instantaneous_centre(SE2.identity(), [0, 0, 1], atol=-1.0), ValueError, "'atol'"),
-        (lambda: velocities.instantaneous_centre(SE2.identity(), [[0, 0]]), ValueError, "'xi_b' must have shape"),
         (lambda: plotting.grid((1, 0, 0, 1), 3), ValueError, "'extent'"),
         (lambda: plotting.grid((0, 1, 0, 1), 1), ValueError, "'n'"),
         (lambda: symbolic.velocity_field((1, 2, 3), (0, 0, 1), (0, 0)), ValueError, "'g_xyt'"),

@@ -30,7 +30,7 @@ REQUIRED = [
 ]
 
 #: The sections this file's KNOWN_ERRORS cover (later chapters register others).
-SECTIONS_2_AND_ABC = ("2.3", "2.4", "2.6", "2.7", "2.8", "2.9", "2.10", "A", "B", "C")
+SECTIONS_2_AND_ABC = ("2", "2.1", "2.2", "2.3", "2.4", "2.5", "2.6", "2.7", "2.8", "2.9", "2.10", "A", "B", "C")
 
 #: The mismatches found in those sections when this file was written; a change here is a
 #: finding to explain.
@@ -39,8 +39,11 @@ KNOWN_ERRORS = {
     "(26)", "(35)", "(58)", "(59)", "(60)", "(62)", "(70′)", "(73)", "(76)", "(77)", "(78)", "(91)",
     "(95) braces", "(A7) powers of t", "(A8)", "(A9)", "(A10)", "(A13)", "(A14)", "(A15)",
     "(A16)",
-    # Section 2.6 (geomech_book.paper.manifolds)
-    "(S2.6) union",
+    # Section 2.4: eq. (18) is garbled (not a matrix equation)
+    "(18)",
+    # the sentences of Sections 2-2.8 (geomech_book.paper.statements)
+    "(S2) unique", "(S2) dimension", "(S2.1) differentiation", "(S2.1) rational numbers", "(S2.2) circle",
+    "(S2.5) magnitude", "(S2.6) configuration space", "(S2.8) force-free", "(S2.8) geodetics",
     # Section 2.8 and Appendix A (geomech_book.paper.exponential)
     "(30)", "(31)", "(32)", "(33)", "(A3)", "(A4)", "(A5)",
     # Section 2.9 (geomech_book.paper.lifted)
@@ -62,6 +65,7 @@ REQUIRED_SNAKE = [f"({n})" for n in range(99, 121)] + ["(122)"] + [
 #: The mismatches found in those sections when ``geomech_book.paper.snake`` was written.
 KNOWN_ERRORS_SNAKE = {
     "(109) pose", "(112)", "(114) label", "(117)", "(S4) cycle time", "(S4) y constant",
+    "(S3.3) rule 2", "(S3.3) rule 3",
 }
 
 
@@ -125,8 +129,10 @@ def test_inconsistent_with_points_at_correct_equations(number):
 
 def test_methods_are_reported():
     for v in errata.check_all():
-        assert v.method in ("simplify", "numeric", "shape")
+        assert v.method in ("simplify", "numeric", "shape", "reading")
     assert errata.check("(94)").method == "simplify"
+    assert errata.check("(18)").method == "shape"
+    assert errata.check("(S2.2) circle").method == "reading"
     assert errata.check("(95) braces").method == "shape"
     assert errata.check("(58)").method == "numeric"
 
@@ -198,8 +204,9 @@ def test_errata_table_rows():
     for r in rows:
         assert keys <= set(r)
     for r in errors:
-        assert r["printed"] and r["correct"] and r["explanation"]
-        assert r["printed"] != r["correct"]
+        assert r["printed"] and r["explanation"]
+        if paper.get(r["equation"]).kind != "reading":  # a sentence has no derived form
+            assert r["correct"] and r["printed"] != r["correct"]
     assert any("inconsistent with the paper's own eq. (63)" in r["kind"] for r in errors)
 
 
@@ -208,13 +215,14 @@ def test_summary_counts():
     assert s["checked"] == len(ALL)
     assert s["errors"] == sum(not eq.expects_match for eq in paper.equations())
     assert s["correct"] + s["errors"] == s["checked"]
-    assert s["decided_by_simplify"] + s["decided_by_numeric"] + s["decided_by_shape"] == s["checked"]
+    assert (s["decided_by_simplify"] + s["decided_by_numeric"] + s["decided_by_shape"]
+            + s["decided_by_reading"] == s["checked"])
 
 
 def test_latex_renders_for_every_equation():
     for eq in paper.equations():
         assert errata.printed_latex(eq).strip()
-        assert errata.correct_latex(eq).strip()
+        assert errata.correct_latex(eq).strip() or eq.kind == "reading"
 
 
 # ------------------------------------------------------------------ the comparison itself
@@ -301,6 +309,11 @@ def test_record_validation():
         paper.equations("nope")
     with pytest.raises(ValueError, match="already has title"):
         paper.register_section("2.4", "another title")
+    with pytest.raises(ValueError, match="reading"):
+        paper.PrintedEquation(**good, kind="reading", reading="by reading")
+    with pytest.raises(ValueError, match="reading"):
+        paper.PrintedEquation(number="(R)", section="2.4", description="d", printed=None, derived=None,
+                              kind="reading")
     bad_claim = paper.PrintedEquation(**{**good, "number": "(Y)"}, kind="claim")
     with pytest.raises(TypeError, match="Claim"):
         bad_claim.derive()
@@ -310,3 +323,30 @@ def test_doctests_of_paper_and_errata():
     for module in (paper, errata):
         failures, _ = doctest.testmod(module, optionflags=doctest.NORMALIZE_WHITESPACE)
         assert failures == 0, module.__name__
+
+
+def test_every_tagged_record_keeps_its_typeset_form():
+    """The LaTeX as printed in the article, so that a reader holding the PDF can match it."""
+    for eq in paper.equations():
+        if eq.kind == "reading" or eq.tag[1:2].isdigit() or eq.tag[1:2] == "A":
+            assert eq.typeset, eq.number
+    assert r"\cos \theta(\theta+\beta)" in paper.get("(13)").typeset  # the typo, as printed
+    assert r"\varnothing" in paper.get("(18)").typeset
+
+
+def test_erratum_and_correct_ticks_for_the_chapters():
+    shown = errata.erratum("(58)")
+    markdown = shown._repr_markdown_()
+    assert "As printed in the article:" in markdown and "Derived with" in markdown
+    assert paper.get("(58)").typeset.splitlines()[0] in markdown
+    with pytest.raises(ValueError, match="correct as printed"):
+        errata.erratum("(94)")
+    ticks = errata.correct_ticks("2.10")
+    assert "(94)" in ticks.numbers and "(91)" not in ticks.numbers
+    assert "✔" in ticks._repr_markdown_()
+    with pytest.raises(ValueError, match="wrong as printed"):
+        errata.correct_ticks(["(94)", "(91)"])
+    with pytest.raises(KeyError):
+        errata.correct_ticks(["(999)"])
+    with pytest.raises(ValueError, match="unknown section"):
+        errata.correct_ticks("9.9")

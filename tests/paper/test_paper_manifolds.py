@@ -17,8 +17,9 @@ def test_records_are_registered_and_their_verdicts_are_as_recorded():
         assert eq.section == "2.6"
         assert errata.check(number).matches == eq.expects_match, number
     assert errata.check("(S2.6) projection").matches
-    assert not errata.check("(S2.6) union").matches
-    assert paper.get("(S2.6) union").error_kind == "false claim"
+    # the union TQ = U T_P Q is a standard informal identity: decided by reading, not an error
+    assert errata.check("(S2.6) union").matches
+    assert errata.check("(S2.6) union").method == "reading"
 
 
 def test_the_shared_vector_is_tangent_at_both_points():
@@ -40,6 +41,8 @@ def test_natural_coordinates_of_a_curve_are_position_and_velocity():
 def test_comparison_displays_one_deterministic_line():
     assert repr(errata.comparison("(S2.6) projection")) == (
         "<paper eq. (S2.6) projection: the printed form equals the derivation>")
+    assert repr(errata.comparison("(S2.6) union")) == (
+        "<paper (S2.6) union: right as printed (decided by reading the text)>")
 
 
 def test_doctests_of_paper_manifolds():

@@ -1,8 +1,9 @@
 """Planar locomotion: the kinematic snake and its motion (paper Section 3 and Appendix D).
 
 * :mod:`geomech.locomotion.snake`: the model, ``KinematicSnake`` (link frames, Jacobians,
-  Pfaffian constraints, the local connection ``xi = A(alpha) alpha_dot``), and the computed
-  motion ``Trajectory``;
+  Pfaffian constraints, the local connection ``xi = A(alpha) alpha_dot``);
+* :mod:`geomech.locomotion.reconstruction`: the motion along a gait, ``simulate`` and the
+  ``Trajectory`` it returns, with the singular crossings resolved;
 * :mod:`geomech.locomotion.gaits`: closed loops in shape space (``FourierGait``,
   ``EllipseGait``, ``FunctionGait``, the paper's ``paper_gait``);
 * :mod:`geomech.locomotion.connection_fields`: connection vector fields, height functions
@@ -21,12 +22,14 @@ from geomech.locomotion.hatton import (
     shape_from_hatton,
     shape_to_hatton,
 )
-from geomech.locomotion.snake import KinematicSnake, Trajectory
-from geomech.locomotion import connection_fields, gaits, hatton, snake
+from geomech.locomotion.snake import KinematicSnake
+from geomech.locomotion.reconstruction import Trajectory, simulate
+from geomech.locomotion import connection_fields, gaits, hatton, reconstruction, snake
 
 __all__ = [
     "KinematicSnake",
     "Trajectory",
+    "simulate",
     "Gait",
     "FourierGait",
     "EllipseGait",

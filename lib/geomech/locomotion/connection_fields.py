@@ -52,14 +52,14 @@ import math
 
 import numpy as np
 
-from geomech._validate import as_array, is_real_number
+from geomech._validate import as_array, is_real_number, positive_integer, positive_number
 from geomech.locomotion.gaits import Gait
 from geomech.se2 import bracket
-from geomech.locomotion.snake import KinematicSnake, Trajectory
+from geomech.locomotion.reconstruction import Trajectory
+from geomech.locomotion.snake import KinematicSnake
 
 __all__ = [
     "COMPONENTS",
-    "COMPONENT_LABELS",
     "component_index",
     "shape_grid",
     "connection_field",
@@ -81,13 +81,10 @@ __all__ = [
     "excised_height_integrals",
     "StokesComparison",
     "stokes_comparison",
-    "comparison_table",
 ]
 
 #: The body-velocity components, in the order of the rows of ``A``.
 COMPONENTS = ("x", "y", "theta")
-#: LaTeX labels of the components.
-COMPONENT_LABELS = {"x": r"\xi_x", "y": r"\xi_y", "theta": r"\xi_\theta"}
 
 #: Default finite-difference step (radians) of :func:`connection_jacobian`.
 DEFAULT_STEP = 1e-3
@@ -137,16 +134,14 @@ def _check_gait(gait, where: str, periodic: bool = True, n_shape: int = 2) -> Ga
     return gait
 
 
-def _positive_int(value, name: str, where: str, minimum: int = 1) -> int:
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < minimum:
-        raise ValueError(f"{where}: argument {name!r} must be an integer >= {minimum}, got {value!r}")
-    return int(value)
-
-
-def _positive_float(value, name: str, where: str) -> float:
-    if not is_real_number(value) or not math.isfinite(value) or value <= 0:
-        raise ValueError(f"{where}: argument {name!r} must be a positive number, got {value!r}")
-    return float(value)
+def _difference_step(step, where: str, smallest: float) -> float:
+    """A finite-difference step: below ``smallest`` rounding (``~1e-16 / step``) would swamp the result."""
+    if not is_real_number(step) or not smallest <= step <= 0.1:
+        raise ValueError(
+            f"{where}: argument 'step' must be a number between {smallest:g} and 0.1 radians (the rounding "
+            f"error of the differences grows like 1e-16 / step), got {step!r}"
+        )
+    return float(step)
 
 
 def _shapes(alpha, where: str) -> np.ndarray:
@@ -158,7 +153,8 @@ def shape_grid(limit=math.radians(80.0), n: int = 25, center=(0.0, 0.0)) -> np.n
     r"""A square grid of shapes ``center + [-limit, limit]^2`` with ``n`` points per side.
 
     Args:
-        limit: half-width in radians (positive, below ``pi``).
+        limit: half-width in radians (positive, below ``pi``: ``|alpha_i| < pi`` is the
+            snake's valid range, and the grid must stay in it when ``center = 0``).
         n: points per side (``>= 2``).
         center: the grid's centre ``(2,)``.
 
@@ -173,9 +169,14 @@ def shape_grid(limit=math.radians(80.0), n: int = 25, center=(0.0, 0.0)) -> np.n
         (array([ 1., -1.]), array([-1.,  1.]))
     """
     where = "shape_grid"
-    limit = _positive_float(limit, "limit", where)
-    n = _positive_int(n, "n", where, minimum=2)
+    limit = positive_number(limit, "limit", where=where)
+    n = positive_integer(n, "n", minimum=2, where=where)
     c = as_array(center, "center", (2,), where=where).reshape(2)
+    if float(np.abs(c).max()) + limit >= math.pi:
+        raise ValueError(
+            f"{where}: argument 'limit' = {limit!r} around center {c.tolist()} reaches |alpha_i| >= pi, "
+            "outside the valid range of joint angles; use a smaller limit"
+        )
     a1 = c[0] + np.linspace(-limit, limit, n)
     a2 = c[1] + np.linspace(-limit, limit, n)
     A1, A2 = np.meshgrid(a1, a2)
@@ -216,7 +217,7 @@ def connection_jacobian(snake: KinematicSnake, alpha, step: float = DEFAULT_STEP
     Args:
         snake: a three-link snake.
         alpha: shapes ``(..., 2)``.
-        step: the difference step in radians.
+        step: the difference step in radians, in ``[1e-5, 0.1]``.
 
     Returns:
         ``(..., 3, 2, 2)``.
@@ -224,7 +225,7 @@ def connection_jacobian(snake: KinematicSnake, alpha, step: float = DEFAULT_STEP
     where = "connection_jacobian"
     _check_snake(snake, where)
     a = _shapes(alpha, where)
-    h = _positive_float(step, "step", where)
+    h = _difference_step(step, where, smallest=1e-5)
     out = np.empty(a.shape[:-1] + (3, 2, 2))
     for j in range(2):
         e = np.zeros(2)
@@ -261,6 +262,7 @@ def height_functions(snake: KinematicSnake, alpha, step: float = DEFAULT_STEP) -
     Returns:
         ``(..., 3)`` (NaN near the singular set).
     """
+    _difference_step(step, "height_functions", smallest=1e-5)  # named in the caller's words
     dA = connection_jacobian(snake, alpha, step)
     return dA[..., :, 1, 0] - dA[..., :, 0, 1]
 
@@ -307,6 +309,7 @@ def total_lie_bracket(snake: KinematicSnake, alpha, step: float = DEFAULT_STEP) 
     Returns:
         ``(..., 3)``.
     """
+    _difference_step(step, "total_lie_bracket", smallest=1e-5)
     return height_functions(snake, alpha, step) + lie_bracket_term(snake, alpha)
 
 
@@ -334,17 +337,20 @@ def field_arrows(field, spacing: float, saturation: float | None = None) -> np.n
                [0.   , 0.   ]])
     """
     where = "field_arrows"
-    f = np.asarray(field, dtype=float)
+    f = np.asarray(field)
+    if f.dtype.kind not in "fiub":
+        raise TypeError(f"{where}: argument 'field' must be a real array (NaN allowed), got dtype {f.dtype}")
+    f = f.astype(float)
     if f.ndim < 1 or f.shape[-1] != 2:
         raise ValueError(f"{where}: argument 'field' must have shape (..., 2), got {f.shape}")
-    spacing = _positive_float(spacing, "spacing", where)
+    spacing = positive_number(spacing, "spacing", where=where)
     f = np.where(np.isfinite(f), f, 0.0)
     length = np.hypot(f[..., 0], f[..., 1])
     if saturation is None:
         nonzero = length[length > 0]
         s = float(np.median(nonzero)) if nonzero.size else 1.0
     else:
-        s = _positive_float(saturation, "saturation", where)
+        s = positive_number(saturation, "saturation", where=where)
     return f / (1.0 + length / s)[..., None] * (0.9 * spacing / s)
 
 
@@ -375,7 +381,7 @@ def gait_points(gait: Gait, n: int = 5, t0: float = 0.0) -> tuple[np.ndarray, np
         raise TypeError(f"{where}: argument 'gait' must be a geomech Gait, got {type(gait).__name__}")
     if gait.period is None:
         raise ValueError(f"{where}: argument 'gait' ({gait.name}) must be periodic")
-    n = _positive_int(n, "n", where, minimum=2)
+    n = positive_integer(n, "n", minimum=2, where=where)
     if not is_real_number(t0) or not math.isfinite(t0):
         raise ValueError(f"{where}: argument 't0' must be a finite number, got {t0!r}")
     t = t0 + gait.period * np.arange(n) / (n - 1)
@@ -391,7 +397,7 @@ def gait_curve(gait: Gait, samples: int = 256, t0: float = 0.0) -> tuple[np.ndar
         raise ValueError(f"{where}: argument 'gait' ({gait.name}) must be periodic")
     if not is_real_number(t0) or not math.isfinite(t0):
         raise ValueError(f"{where}: argument 't0' must be a finite number, got {t0!r}")
-    samples = _positive_int(samples, "samples", where, minimum=3)
+    samples = positive_integer(samples, "samples", minimum=3, where=where)
     t = t0 + gait.period * np.arange(samples + 1) / samples
     return t, gait.alpha(t)
 
@@ -411,7 +417,7 @@ def signed_area(gait: Gait, samples: int = 2048) -> float:
     """
     where = "signed_area"
     _check_gait(gait, where)
-    samples = _positive_int(samples, "samples", where, minimum=3)
+    samples = positive_integer(samples, "samples", minimum=3, where=where)
     t = gait.period * np.arange(samples) / samples
     a, ad = gait.alpha(t), gait.alpha_dot(t)
     return float(0.5 * np.mean(a[:, 0] * ad[:, 1] - a[:, 1] * ad[:, 0]) * gait.period)
@@ -436,7 +442,7 @@ def winding_numbers(gait: Gait, points, samples: int = 2048) -> np.ndarray:
     where = "winding_numbers"
     _check_gait(gait, where)
     p = as_array(points, "points", (2,), where=where)
-    samples = _positive_int(samples, "samples", where, minimum=3)
+    samples = positive_integer(samples, "samples", minimum=3, where=where)
     t = gait.period * np.arange(samples + 1) / samples
     c = gait.alpha(t)
     flat = p.reshape(-1, 2)
@@ -495,13 +501,13 @@ def enclosed_integral(f, gait: Gait, center=None, n_t: int = 256, n_r: int = 32)
     if not callable(f):
         raise TypeError(f"{where}: argument 'f' must be a callable of shapes (..., 2)")
     _check_gait(gait, where)
-    n_t = _positive_int(n_t, "n_t", where, minimum=8)
-    n_r = _positive_int(n_r, "n_r", where, minimum=2)
+    n_t = positive_integer(n_t, "n_t", minimum=8, where=where)
+    n_r = positive_integer(n_r, "n_r", minimum=2, where=where)
     if center is None:
         center = gait.alpha(gait.period * np.arange(n_t) / n_t).mean(axis=0)
     c = as_array(center, "center", (2,), where=where).reshape(2)
     pts, weights = _cone_nodes(gait, c, n_t, n_r)
-    vals = np.asarray(f(pts), dtype=float)
+    vals = as_array(f(pts), "f(alpha)", where=where)  # real and finite
     if vals.shape[:2] != pts.shape[:2]:
         raise ValueError(f"{where}: argument 'f' must return shape (..., m) for shapes (..., 2); got {vals.shape}")
     return np.tensordot(weights, vals, axes=([0, 1], [0, 1]))
@@ -516,7 +522,7 @@ def distance_to_singular_set(snake: KinematicSnake, alpha, step: float = 1e-6) -
     Args:
         snake: a three-link snake.
         alpha: shapes ``(..., 2)``.
-        step: central-difference step of the gradient.
+        step: central-difference step of the gradient, in ``[1e-9, 0.1]``.
 
     Returns:
         ``(...)`` in radians.
@@ -524,7 +530,7 @@ def distance_to_singular_set(snake: KinematicSnake, alpha, step: float = 1e-6) -
     where = "distance_to_singular_set"
     _check_snake(snake, where)
     a = _shapes(alpha, where)
-    h = _positive_float(step, "step", where)
+    h = _difference_step(step, where, smallest=1e-9)
     D = snake.constraint_determinant(a)
     grad = np.stack(
         [
@@ -686,8 +692,8 @@ def excised_height_integrals(snake: KinematicSnake, gait: Gait, bands, n_t: int 
     b = as_array(bands, "bands", where=where).reshape(-1)
     if b.size == 0 or np.any(b <= 0):
         raise ValueError(f"{where}: argument 'bands' must hold positive half-widths, got {b.tolist()}")
-    n_t = _positive_int(n_t, "n_t", where, minimum=8)
-    n_r = _positive_int(n_r, "n_r", where, minimum=2)
+    n_t = positive_integer(n_t, "n_t", minimum=8, where=where)
+    n_r = positive_integer(n_r, "n_r", minimum=2, where=where)
     center = gait.alpha(gait.period * np.arange(n_t) / n_t).mean(axis=0)
     pts, weights = _cone_nodes(gait, center, n_t, n_r)
     H = height_functions(snake, pts)
@@ -760,7 +766,7 @@ def stokes_comparison(
     where = "stokes_comparison"
     _check_snake(snake, where)
     _check_gait(gait, where)
-    steps_per_period = _positive_int(steps_per_period, "steps_per_period", where, minimum=8)
+    steps_per_period = positive_integer(steps_per_period, "steps_per_period", minimum=8, where=where)
     tr = snake.simulate(gait, periods=1, steps_per_period=steps_per_period)
     line = line_integrals(tr)
     mag = magnus_second_order(tr)
@@ -789,42 +795,3 @@ def stokes_comparison(
         net=d,
         net_log=g_net.log(),
     )
-
-
-def _fmt(v, digits):
-    if not np.isfinite(v):
-        return "undefined"
-    r = round(float(v), digits)
-    return f"{0.0 if r == 0 else r:.{digits}f}"
-
-
-def comparison_table(comparisons: dict, digits: int = 4) -> str:
-    r"""A Markdown table of :class:`StokesComparison` results, one block of rows per gait.
-
-    Args:
-        comparisons: ``label -> StokesComparison``.
-        digits: decimals shown.
-
-    Returns:
-        MyST/Markdown text.
-    """
-    if not isinstance(comparisons, dict) or not all(isinstance(c, StokesComparison) for c in comparisons.values()):
-        raise TypeError("comparison_table: argument 'comparisons' must be a dict of label -> StokesComparison")
-    digits = _positive_int(digits, "digits", "comparison_table", minimum=0)
-    rows = [
-        "| gait | quantity | $x$ | $y$ | $\\theta$ |",
-        "|:--|:--|--:|--:|--:|",
-    ]
-    names = (
-        ("line_integral", "line integral $\\oint_\\phi A\\,d\\alpha$ (first order)"),
-        ("height_integral", "$\\iint dA$ over the enclosed region (Stokes)"),
-        ("total_lie_bracket_integral", "$\\iint (dA + [A_1, A_2])$ (second order)"),
-        ("magnus2", "Magnus expansion, two terms (second order)"),
-        ("net", "simulated net displacement (exact)"),
-    )
-    for label, c in comparisons.items():
-        for i, (attr, text) in enumerate(names):
-            vals = getattr(c, attr)
-            cells = " | ".join(_fmt(v, digits) for v in vals)
-            rows.append(f"| {label if i == 0 else ''} | {text} | {cells} |")
-    return "\n".join(rows)

@@ -38,11 +38,7 @@ __all__ = [
     "EllipseGait",
     "FunctionGait",
     "paper_gait",
-    "PAPER_AMPLITUDE",
 ]
-
-#: The paper's joint amplitude, 40 degrees (eq. (121)), in radians.
-PAPER_AMPLITUDE = math.radians(40.0)
 
 
 def _positive_period(period, where: str):
@@ -71,28 +67,12 @@ class Gait:
     name: str = "gait"
 
     def alpha(self, t) -> np.ndarray:
-        """The shape ``alpha(t)`` in radians.
-
-        Args:
-            t: times in seconds, shape ``(...)``.
-
-        Returns:
-            array of shape ``(..., n_shape)``.
-        """
-        t = as_array(t, "t", where=f"{type(self).__name__}.alpha")
-        return self._alpha(t)
+        """The shape ``alpha(t)`` in radians at times ``t`` (seconds): shape ``t.shape + (n_shape,)``."""
+        return self._alpha(as_array(t, "t", where=f"{type(self).__name__}.alpha"))
 
     def alpha_dot(self, t) -> np.ndarray:
-        """The exact shape velocity ``d alpha / dt`` in radians per second.
-
-        Args:
-            t: times in seconds, shape ``(...)``.
-
-        Returns:
-            array of shape ``(..., n_shape)``.
-        """
-        t = as_array(t, "t", where=f"{type(self).__name__}.alpha_dot")
-        return self._alpha_dot(t)
+        """The exact shape velocity ``d alpha / dt`` (radians per second): shape ``t.shape + (n_shape,)``."""
+        return self._alpha_dot(as_array(t, "t", where=f"{type(self).__name__}.alpha_dot"))
 
     def _alpha(self, t: np.ndarray) -> np.ndarray:  # pragma: no cover - abstract
         raise NotImplementedError

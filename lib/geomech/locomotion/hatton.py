@@ -30,8 +30,23 @@ __all__ = [
 
 
 def link_index_to_hatton(i, n_links: int):
-    """Link ``i`` (1-based, front to rear) is link ``n_links + 1 - i`` when numbered rear to front."""
-    return n_links + 1 - np.asarray(i)
+    """Link ``i`` (1-based, front to rear) is link ``n_links + 1 - i`` when numbered rear to front.
+
+    Args:
+        i: link numbers in ``1..n_links`` (an integer or an integer array).
+        n_links: the number of links ``N >= 3``.
+
+    Example:
+        >>> link_index_to_hatton([1, 3], 3)
+        array([3, 1])
+    """
+    where = "link_index_to_hatton"
+    if isinstance(n_links, bool) or not isinstance(n_links, (int, np.integer)) or n_links < 3:
+        raise ValueError(f"{where}: argument 'n_links' must be an integer >= 3, got {n_links!r}")
+    links = np.asarray(i)
+    if links.dtype.kind not in "iu" or np.any(links < 1) or np.any(links > n_links):
+        raise ValueError(f"{where}: argument 'i' must hold link numbers in 1..{n_links}, got {i!r}")
+    return n_links + 1 - links
 
 
 def shape_to_hatton(alpha) -> np.ndarray:

@@ -1,10 +1,23 @@
-r"""A symbolic (sympy) mirror of the SE(2) operations, for derivations in the book.
+r"""A symbolic (sympy) mirror of the SE(2) algebra, for the book's derivations.
 
 Every function here *derives* its result from the definitions (matrix products, Jacobians,
-conjugation, the matrix exponential) rather than typing in a closed form, so that the book
-can show each step, and ``tests/test_symbolic.py`` checks that the numeric library agrees
-with it. Conventions are those of :mod:`geomech.se2`: poses ``(x, y, theta)`` as in paper
-eq. (11), twists ``(v_x, v_y, omega)`` as in paper eq. (A6).
+conjugation, the matrix exponential, time derivatives along curves) rather than typing in a
+closed form, so that the book can show each step and ``tests/geomech/test_symbolic.py`` can
+check that the numeric library (:mod:`geomech.se2`, :mod:`geomech.velocities`) agrees with
+it. Conventions are those of :mod:`geomech.se2`: poses ``(x, y, theta)`` as in paper eq.
+(11), twists ``(v_x, v_y, omega)`` as in paper eq. (A6). Importing this package needs sympy;
+``import geomech`` does not.
+
+* The group: :func:`se2_matrix`, :func:`coordinates`, :func:`pose_coordinates` (with the
+  angle read off exactly by :func:`rotation_angle`), :func:`compose` (the group product
+  ``g h``), :func:`inverse`, :func:`hat`, :func:`vee`, :func:`exp` and its ``omega -> 0``
+  limit, :func:`adjoint` (paper eq. (92)).
+* Velocities (paper Sections 2.7-2.10): the lifted actions :func:`TgLh`, :func:`TgRh`,
+  :func:`TeLg`, :func:`TgLginv`, :func:`TeRg`, :func:`TgRginv`, :func:`body_velocity`,
+  :func:`spatial_velocity`, and :func:`time_derivative`, which differentiates along a curve.
+* The Lie bracket and rigid velocity fields: :func:`bracket`, :func:`ad`,
+  :func:`ad_from_adjoint` (``ad`` as the derivative of ``Ad``), :func:`point_velocity`,
+  :func:`velocity_field` and :func:`instantaneous_centre` (solved by sympy).
 
 Example:
     >>> import sympy as sp
@@ -16,39 +29,44 @@ Example:
 
 from __future__ import annotations
 
+import functools
+
 import sympy as sp
 
 __all__ = [
-    "se2_matrix",
-    "coordinates",
-    "hat",
-    "vee",
-    "inverse",
-    "compose",
-    "adjoint",
-    "exp",
-    "exp_limit_omega_zero",
-    "TgLh",
-    "TgRh",
-    "TeLg",
-    "TgLginv",
-    "TeRg",
-    "TgRginv",
-    "body_velocity",
-    "spatial_velocity",
-    "simplify_matrix",
-    "pose_symbols",
-    "twist_symbols",
-    "rotation_angle",
-    "pose_coordinates",
+    # the group
+    "se2_matrix", "coordinates", "pose_coordinates", "rotation_angle", "compose", "inverse",
+    "hat", "vee", "exp", "exp_limit_omega_zero", "adjoint", "simplify_matrix",
+    "pose_symbols", "twist_symbols",
+    # velocities
+    "TgLh", "TgRh", "TeLg", "TgLginv", "TeRg", "TgRginv", "body_velocity", "spatial_velocity",
     "time_derivative",
-    "bracket",
-    "ad",
-    "ad_from_adjoint",
-    "point_velocity",
-    "velocity_field",
-    "instantaneous_centre",
+    # the Lie bracket and velocity fields
+    "bracket", "ad", "ad_from_adjoint", "point_velocity", "velocity_field", "instantaneous_centre",
 ]
+
+
+def _require_matrix(m, name: str, shapes: tuple, where: str) -> sp.Matrix:
+    if not isinstance(m, sp.MatrixBase):
+        raise TypeError(f"{where}: argument {name!r} must be a sympy Matrix, got {type(m).__name__}")
+    if m.shape not in shapes:
+        expected = " or ".join(f"{r}x{c}" for r, c in shapes)
+        raise ValueError(f"{where}: argument {name!r} must be {expected}, got {m.shape[0]}x{m.shape[1]}")
+    return m
+
+
+#: The basis e_1, e_2, e_3 of se(2) in (v_x, v_y, omega) coordinates.
+_E = ((1, 0, 0), (0, 1, 0), (0, 0, 1))
+
+
+def _triple(value, name: str, where: str) -> tuple:
+    try:
+        items = tuple(value)
+    except TypeError:
+        raise TypeError(f"{where}: argument {name!r} must be a sequence of 3 entries") from None
+    if len(items) != 3:
+        raise ValueError(f"{where}: argument {name!r} must have 3 entries, got {len(items)}")
+    return tuple(sp.sympify(e) for e in items)
 
 
 def pose_symbols(name: str = "") -> tuple:
@@ -63,9 +81,25 @@ def twist_symbols(name: str = "") -> tuple:
     return sp.symbols(f"xi_x{suffix} xi_y{suffix} xi_theta{suffix}", real=True)
 
 
+@functools.lru_cache(maxsize=None)
+def _simplify(e: sp.Basic) -> sp.Basic:
+    """``sympy.simplify``, remembered for the session (the same entries recur across derivations)."""
+    return sp.simplify(sp.sympify(e))
+
+
+@functools.lru_cache(maxsize=None)
+def _simplify_entry(e: sp.Expr) -> sp.Expr:
+    """``simplify(trigsimp(expand_trig(e)))``, remembered: derivations meet the same entries often."""
+    return sp.simplify(sp.trigsimp(sp.expand_trig(e)))
+
+
 def simplify_matrix(m: sp.Matrix) -> sp.Matrix:
-    """Entry-wise ``trigsimp`` then ``simplify``: the canonical form used for comparisons."""
-    return m.applyfunc(lambda e: sp.simplify(sp.trigsimp(sp.expand_trig(e))))
+    """Entry-wise ``expand_trig``, ``trigsimp`` then ``simplify``: the canonical form of derivations.
+
+    Each entry's simplification is remembered for the session, so an entry met again (the
+    entries of ``g^-1`` in every lifted action, paper eqs. (65)-(98)) costs a dictionary look-up.
+    """
+    return m.applyfunc(lambda e: _simplify_entry(sp.sympify(e)))
 
 
 def se2_matrix(x, y, theta) -> sp.Matrix:
@@ -81,8 +115,8 @@ def coordinates(m: sp.Matrix) -> sp.Matrix:
     The angle is recovered as ``atan2(m[1,0], m[0,0])`` and simplified, which gives the
     expected sum of angles for products of :func:`se2_matrix` factors.
     """
-    angle = sp.simplify(sp.atan2(sp.simplify(m[1, 0]), sp.simplify(m[0, 0])))
-    return sp.Matrix([sp.simplify(m[0, 2]), sp.simplify(m[1, 2]), angle])
+    angle = _simplify(sp.atan2(_simplify(m[1, 0]), _simplify(m[0, 0])))
+    return sp.Matrix([_simplify(m[0, 2]), _simplify(m[1, 2]), angle])
 
 
 def compose(g: sp.Matrix, h: sp.Matrix) -> sp.Matrix:
@@ -91,8 +125,15 @@ def compose(g: sp.Matrix, h: sp.Matrix) -> sp.Matrix:
 
 
 def inverse(g: sp.Matrix) -> sp.Matrix:
-    """The inverse of a homogeneous matrix, derived by ``Matrix.inv`` and simplified (eq. (20))."""
-    return simplify_matrix(g.inv())
+    """The inverse of a homogeneous matrix by Cramer's rule, ``adj(g) / det(g)``, simplified (eq. (20)).
+
+    The determinant is simplified before the division (``cos^2 + sin^2 = 1`` for a pose), so
+    the entries stay polynomials in the pose's sines and cosines.
+    """
+    det = _simplify_entry(sp.sympify(g.det()))
+    if det == 0:
+        raise ValueError("inverse: argument 'g' is singular (its determinant simplifies to 0)")
+    return simplify_matrix(g.adjugate() / det)
 
 
 def hat(xi) -> sp.Matrix:
@@ -104,9 +145,9 @@ def hat(xi) -> sp.Matrix:
 def vee(m: sp.Matrix) -> sp.Matrix:
     """The twist ``(v_x, v_y, omega)`` of an se(2) matrix; checks its structure symbolically."""
     structural = [m[0, 0], m[1, 1], m[0, 1] + m[1, 0], m[2, 0], m[2, 1], m[2, 2]]
-    if any(sp.simplify(e) != 0 for e in structural):
+    if any(_simplify(e) != 0 for e in structural):
         raise ValueError("vee: argument 'm' is not of the form [[0, -w, vx], [w, 0, vy], [0, 0, 0]]")
-    return sp.Matrix([sp.simplify(m[0, 2]), sp.simplify(m[1, 2]), sp.simplify(m[1, 0])])
+    return sp.Matrix([_simplify(m[0, 2]), _simplify(m[1, 2]), _simplify(m[1, 0])])
 
 
 def adjoint(g: sp.Matrix) -> sp.Matrix:
@@ -123,7 +164,7 @@ def exp(xi, t=1) -> sp.Matrix:
     ``omega -> 0`` limit is taken separately by :func:`exp_limit_omega_zero`.
     """
     m = (hat(xi) * t).exp()
-    return simplify_matrix(m.applyfunc(lambda e: sp.simplify(sp.expand_complex(sp.exptrigsimp(e)))))
+    return simplify_matrix(m.applyfunc(lambda e: _simplify(sp.expand_complex(sp.exptrigsimp(e)))))
 
 
 def exp_limit_omega_zero(xi, t=1) -> sp.Matrix:
@@ -168,30 +209,36 @@ def _inverse_coordinates(g_xyt) -> tuple:
     return (m[0, 2], m[1, 2], -th)
 
 
+def _at_identity(lifted, g_xyt) -> sp.Matrix:
+    """``lifted(e, g)``: a lifted action of ``h = g`` evaluated at the identity ``e``."""
+    e = sp.symbols("x_e y_e theta_e", real=True)
+    return lifted(e, g_xyt).subs({s: 0 for s in e})
+
+
+def _by_inverse(lifted, g_xyt) -> sp.Matrix:
+    """``lifted(g, g^-1)``: a lifted action of ``h = g^-1`` at ``g``."""
+    h = sp.symbols("u_h v_h beta_h", real=True)
+    return simplify_matrix(lifted(g_xyt, h).subs(dict(zip(h, _inverse_coordinates(g_xyt)))))
+
+
 def TeLg(g_xyt) -> sp.Matrix:
     """``T_e L_g``: ``TgLh`` evaluated at ``g = e`` with ``h = g`` (paper eq. (66))."""
-    e = sp.symbols("x_e y_e theta_e", real=True)
-    return TgLh(e, g_xyt).subs({s: 0 for s in e})
+    return _at_identity(TgLh, g_xyt)
 
 
 def TgLginv(g_xyt) -> sp.Matrix:
     """``T_g L_{g^-1}``: ``TgLh`` with ``h = g^-1`` (paper eq. (65))."""
-    h = sp.symbols("u_h v_h beta_h", real=True)
-    J = TgLh(g_xyt, h)
-    return simplify_matrix(J.subs(dict(zip(h, _inverse_coordinates(g_xyt)))))
+    return _by_inverse(TgLh, g_xyt)
 
 
 def TeRg(g_xyt) -> sp.Matrix:
     """``T_e R_g``: ``TgRh`` evaluated at ``g = e`` with ``h = g`` (paper eq. (81))."""
-    e = sp.symbols("x_e y_e theta_e", real=True)
-    return TgRh(e, g_xyt).subs({s: 0 for s in e})
+    return _at_identity(TgRh, g_xyt)
 
 
 def TgRginv(g_xyt) -> sp.Matrix:
     """``T_g R_{g^-1}``: ``TgRh`` with ``h = g^-1`` (paper eqs. (80), (85))."""
-    h = sp.symbols("u_h v_h beta_h", real=True)
-    J = TgRh(g_xyt, h)
-    return simplify_matrix(J.subs(dict(zip(h, _inverse_coordinates(g_xyt)))))
+    return _by_inverse(TgRh, g_xyt)
 
 
 def body_velocity(g_xyt, g_dot) -> sp.Matrix:
@@ -213,15 +260,6 @@ def spatial_velocity(g_xyt, g_dot) -> sp.Matrix:
     G = se2_matrix(x, y, th)
     Gdot = sum((G.diff(q) * qd for q, qd in zip((x, y, th), g_dot)), sp.zeros(3, 3))
     return vee(simplify_matrix(Gdot * inverse(G)))
-
-
-def _require_matrix(m, name: str, shapes: tuple, where: str) -> sp.Matrix:
-    if not isinstance(m, sp.MatrixBase):
-        raise TypeError(f"{where}: argument {name!r} must be a sympy Matrix, got {type(m).__name__}")
-    if m.shape not in shapes:
-        expected = " or ".join(f"{r}x{c}" for r, c in shapes)
-        raise ValueError(f"{where}: argument {name!r} must be {expected}, got {m.shape[0]}x{m.shape[1]}")
-    return m
 
 
 def rotation_angle(m: sp.Matrix) -> sp.Expr:
@@ -251,10 +289,10 @@ def rotation_angle(m: sp.Matrix) -> sp.Expr:
         beta + theta
     """
     _require_matrix(m, "m", ((3, 3), (2, 2)), "rotation_angle")
-    c = sp.simplify(sp.trigsimp(m[0, 0]))
-    s = sp.simplify(sp.trigsimp(m[1, 0]))
+    c = _simplify(sp.trigsimp(m[0, 0]))
+    s = _simplify(sp.trigsimp(m[1, 0]))
     for residual in (m[1, 1] - m[0, 0], m[0, 1] + m[1, 0]):
-        r = sp.simplify(residual)
+        r = _simplify(residual)
         if r.is_number and r != 0:
             raise ValueError(
                 "rotation_angle: argument 'm' is not a rotation: its 2x2 block is not of the "
@@ -264,13 +302,13 @@ def rotation_angle(m: sp.Matrix) -> sp.Expr:
         return sp.Integer(0)
     if isinstance(s, sp.sin):
         angle = s.args[0]
-        if sp.simplify(c - sp.cos(angle)) == 0:
+        if _simplify(c - sp.cos(angle)) == 0:
             return angle
     if isinstance(c, sp.cos):
         angle = c.args[0]
-        if sp.simplify(s - sp.sin(angle)) == 0:
+        if _simplify(s - sp.sin(angle)) == 0:
             return angle
-    return sp.simplify(sp.atan2(s, c))
+    return _simplify(sp.atan2(s, c))
 
 
 def pose_coordinates(m: sp.Matrix) -> sp.Matrix:
@@ -292,10 +330,10 @@ def pose_coordinates(m: sp.Matrix) -> sp.Matrix:
     """
     _require_matrix(m, "m", ((3, 3),), "pose_coordinates")
     for entry, expected in zip(m[2, :], (0, 0, 1)):
-        r = sp.simplify(entry - expected)
+        r = _simplify(entry - expected)
         if r.is_number and r != 0:
             raise ValueError("pose_coordinates: argument 'm' must have last row (0, 0, 1)")
-    return sp.Matrix([sp.simplify(m[0, 2]), sp.simplify(m[1, 2]), rotation_angle(m)])
+    return sp.Matrix([_simplify(m[0, 2]), _simplify(m[1, 2]), rotation_angle(m)])
 
 
 def time_derivative(expr, coords, rates, t=None):
@@ -337,20 +375,7 @@ def time_derivative(expr, coords, rates, t=None):
     return d.subs(dict(zip(funcs, coords)), simultaneous=True)
 
 
-# ------------------------------------------------ the Lie bracket, ad and rigid velocity fields
-_E = ((1, 0, 0), (0, 1, 0), (0, 0, 1))
-
-
-def _triple(value, name: str, where: str) -> tuple:
-    try:
-        items = tuple(value)
-    except TypeError:
-        raise TypeError(f"{where}: argument {name!r} must be a sequence of 3 entries") from None
-    if len(items) != 3:
-        raise ValueError(f"{where}: argument {name!r} must have 3 entries, got {len(items)}")
-    return tuple(sp.sympify(e) for e in items)
-
-
+# ------------------------------------------------------ the Lie bracket and velocity fields
 def bracket(xi, eta) -> sp.Matrix:
     r"""``[xi, eta] = vee(hat(xi) hat(eta) - hat(eta) hat(xi))`` (the commutator of paper eq. (A6)).
 

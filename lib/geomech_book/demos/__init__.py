@@ -1,2 +1,2 @@
 """Demonstrations that only a chapter of the book needs (series, sampled velocities, the snake's
-axle geometry, convergence studies...), built on :mod:`geomech`."""
+axle geometry, convergence studies...), built on ``geomech``."""

@@ -6,7 +6,7 @@ eqs. (27)-(49), Appendices A and B) computes everything it shows with this modul
 
 * :func:`exp_series` sums the power series ``I + X + X^2/2! + ...`` of ``X = hat(xi)``
   (paper eq. (44), Appendix B (A7)) by repeated matrix products; :func:`exp_series_errors`
-  measures how fast it converges to the closed form :meth:`geomech.SE2.exp`.
+  measures how fast it converges to the closed form :meth:`geomech.se2.SE2.exp`.
 * :func:`exp_closed_form_printed` evaluates the closed form exactly as the paper prints it
   (eqs. (45)-(47)), divisions by ``omega`` included, to show what floating point does to it
   as ``omega -> 0``; :func:`exp_reference` is a 50-digit reference computed with mpmath.
@@ -76,7 +76,7 @@ def exp_series(xi, n_terms: int) -> np.ndarray:
     exactly as the series is written, so ``N = 1`` gives ``I``, ``N = 2`` gives ``I + X``, and
     the result converges to the closed form ``SE2.exp(xi).as_matrix()`` as ``N`` grows. A
     truncated sum is in general **not** a rigid motion (its rotation block is not orthonormal),
-    which is why the result is a matrix and not an :class:`geomech.SE2`.
+    which is why the result is a matrix and not an :class:`geomech.se2.SE2`.
 
     Defining identity::
 
@@ -147,7 +147,7 @@ def exp_closed_form_printed(xi) -> np.ndarray:
     ``0/0`` (the result is NaN; no warning is emitted), and for small ``|omega|`` the
     difference ``1 - cos w`` cancels catastrophically, so the part of the displacement
     perpendicular to ``v`` has a relative error of about ``1e-16 / omega^2`` (100 % once
-    ``|omega| < 1e-8``, where ``cos w`` rounds to 1). :meth:`geomech.SE2.exp` does not have this problem.
+    ``|omega| < 1e-8``, where ``cos w`` rounds to 1). :meth:`geomech.se2.SE2.exp` does not have this problem.
 
     Args:
         xi: twists ``(v_x, v_y, omega)``, shape ``(..., 3)``.
@@ -174,7 +174,7 @@ def exp_reference(xi, digits: int = 50) -> np.ndarray:
 
     Uses ``x = s v_x - c v_y``, ``y = c v_x + s v_y`` with ``s = sin(w)/w`` and
     ``c = (1 - cos w)/w = 2 sin^2(w/2)/w`` evaluated in multiprecision (``s = 1``, ``c = 0`` at
-    ``w = 0``), then rounded to float64: a reference for the accuracy of :meth:`geomech.SE2.exp` and of
+    ``w = 0``), then rounded to float64: a reference for the accuracy of :meth:`geomech.se2.SE2.exp` and of
     :func:`exp_closed_form_printed`. Needs mpmath (installed with sympy); slow, for small
     batches.
 
@@ -293,7 +293,7 @@ def project_to_se2(matrix) -> np.ndarray:
 
     ``(m[0, 2], m[1, 2], (m[1, 0] - m[0, 1]) / 2)``: the diagonal and the last row are
     dropped and the 2x2 block is replaced by its skew part. For a matrix already in se(2) this
-    is :func:`geomech.vee`; for a difference quotient such as ``(g_delta - e) / delta_t``
+    is :func:`geomech.se2.vee`; for a difference quotient such as ``(g_delta - e) / delta_t``
     (paper eq. (29)), which lies in se(2) only in the limit, it is the natural estimate of the
     velocity.
 

@@ -2,7 +2,7 @@ r"""Transporting a moving body and its velocity by ``L_h`` or ``R_h`` (paper Sec
 
 Helpers of the chapter "Lifted actions", built on :mod:`geomech.velocities`:
 
-* :func:`transport` moves a body ``g`` with coordinate velocity ``g_dot`` by the left action
+* :func:`geomech.velocities.transport` moves a body ``g`` with coordinate velocity ``g_dot`` by the left action
   (to ``h g`` with velocity ``T_gL_h g_dot``, paper eqs. (22), (24), (64)) or by the right
   action (to ``g h`` with velocity ``T_gR_h g_dot``, paper eqs. (23), (25), (79));
 * :func:`velocities_before_after` tabulates the coordinate, body and spatial velocities
@@ -31,7 +31,7 @@ from geomech._validate import as_array, broadcast_batch
 from geomech.velocities import SIDES, body_velocity, spatial_velocity, transport
 from geomech.se2 import SE2
 
-__all__ = ["SIDES", "velocities_before_after"]
+__all__ = ["velocities_before_after"]
 
 
 

@@ -2,7 +2,7 @@ r"""Symbolic (sympy) derivations for the chapter "Configuration spaces and manif
 
 Each function *derives* its result from a geometric definition (a line through a pole meeting
 a plane, the solution of a system of equations, a composition of maps, a Jacobian) rather
-than typing in a closed form; ``tests/test_manifolds.py`` checks the numeric module
+than typing in a closed form; ``tests/geomech/test_manifolds.py`` checks the numeric module
 :mod:`geomech.manifolds` against these derivations.
 
 Example:
@@ -26,11 +26,9 @@ __all__ = [
     "stereographic_map",
     "stereographic_inverse",
     "stereographic_transition",
-    "compose",
+    "compose_maps",
     "jacobian",
     "as_complex",
-    "spherical_map",
-    "spherical_inverse",
     "torus_embedding",
     "two_link_tip",
     "cube_atlas_transition",
@@ -102,12 +100,15 @@ def stereographic_inverse(pole: str = "north") -> sp.Matrix:
     return sp.Matrix([sp.factor(sol[X]), sp.factor(sol[Y]), sp.factor(sol[Z])])
 
 
-def compose(outer: sp.Matrix, inner: sp.Matrix, variables) -> sp.Matrix:
-    """``outer o inner``: substitute the entries of ``inner`` for ``variables`` in ``outer``, simplified."""
+def compose_maps(outer: sp.Matrix, inner: sp.Matrix, variables) -> sp.Matrix:
+    """The map ``outer o inner``: the entries of ``inner`` substituted for ``variables`` in ``outer``, simplified.
+
+    Function composition, not the group product :func:`geomech.symbolic.compose`.
+    """
     variables = tuple(variables)
     inner = sp.Matrix(inner)
     if len(variables) != inner.rows:
-        raise ValueError(f"compose: {len(variables)} variables but inner has {inner.rows} entries")
+        raise ValueError(f"compose_maps: {len(variables)} variables but inner has {inner.rows} entries")
     sub = dict(zip(variables, inner))
     return sp.Matrix(outer).subs(sub, simultaneous=True).applyfunc(lambda e: sp.factor(sp.simplify(e)))
 
@@ -119,7 +120,7 @@ def stereographic_transition(pole_a: str = "north", pole_b: str = "south") -> sp
     Derived by composing :func:`stereographic_map` with :func:`stereographic_inverse`; for
     ``a != b`` it is ``(u, v) / (u^2 + v^2)``, for ``a == b`` the identity.
     """
-    return compose(stereographic_map(pole_b), stereographic_inverse(pole_a), sphere_symbols())
+    return compose_maps(stereographic_map(pole_b), stereographic_inverse(pole_a), sphere_symbols())
 
 
 def jacobian(m: sp.Matrix, variables) -> sp.Matrix:
@@ -138,26 +139,6 @@ def as_complex(m: sp.Matrix, variables=None) -> sp.Expr:
     wb = sp.conjugate(w)
     expr = (m[0] + sp.I * m[1]).subs({u: (w + wb) / 2, v: (w - wb) / (2 * sp.I)}, simultaneous=True)
     return sp.simplify(sp.factor(sp.expand(expr)))
-
-
-@functools.cache
-def spherical_inverse() -> sp.Matrix:
-    r"""Latitude ``phi`` and longitude ``lambda`` to the point of ``S^2``: ``(cos phi cos lambda, cos phi sin lambda, sin phi)``.
-
-    Built as a rotation by ``lambda`` about ``Z`` of the point at latitude ``phi`` on the
-    meridian ``Y = 0`` (itself the rotation by ``-phi`` about ``Y`` of ``(1, 0, 0)``).
-    """
-    phi, lam = sp.symbols("varphi lambda", real=True)
-    rot_z = sp.rot_axis3(-lam)   # sympy's rot_axis3(a) rotates by -a (a passive rotation)
-    rot_y = sp.rot_axis2(phi)
-    return sp.simplify(rot_z * rot_y * sp.Matrix([1, 0, 0]))
-
-
-@functools.cache
-def spherical_map() -> sp.Matrix:
-    r"""``(X, Y, Z) -> (atan2(Z, sqrt(X^2 + Y^2)), atan2(Y, X))``: latitude and longitude."""
-    X, Y, Z = sphere_symbols()
-    return sp.Matrix([sp.atan2(Z, sp.sqrt(X**2 + Y**2)), sp.atan2(Y, X)])
 
 
 @functools.cache

@@ -1,15 +1,17 @@
 r"""Studying the reconstructed motion of a kinematic snake (paper Section 4, Figures 13-14).
 
-:meth:`~geomech.locomotion.snake.KinematicSnake.simulate` solves the reconstruction equation
+:func:`geomech.locomotion.reconstruction.simulate` solves the reconstruction equation
 ``g_dot = g hat(xi)``, ``xi = A(alpha) alpha_dot`` (paper eqs. (39), (119)) with the RKMK4
 Lie-group integrator. This module holds the tools the book uses to *check* that motion:
 
-* :func:`lie_euler` and :func:`convergence_study`: the order of convergence of RKMK4 (4)
-  next to the first-order Lie-Euler method ``g_{n+1} = g_n exp(h xi(t_n))``;
+* :func:`convergence_study`: the order of convergence of RKMK4 (4) next to the first-order
+  Lie-Euler method ``g_{n+1} = g_n exp(h xi(t_n))`` (:func:`geomech.integrators.lie_euler`);
 * :func:`lateral_velocities`: the sideways (body ``y``) velocity of any frame of the snake,
   from finite differences of the simulated world poses, i.e. independently of the
   constraint equations; a wheeled link centre must give zero, other points need not;
-* :func:`cycle_poses`: ``g(k T)`` for every whole cycle, to check ``g(n T) = g(T)^n``.
+* :func:`cycle_poses`: ``g(k T)`` for every whole cycle, to check ``g(n T) = g(T)^n``;
+* :func:`comparison_table`: the Stokes estimates of
+  :func:`geomech.locomotion.connection_fields.stokes_comparison` as a Markdown table.
 
 Example:
     >>> import numpy as np
@@ -23,47 +25,25 @@ Example:
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
+from geomech._validate import as_array, is_real_number, require_instance
+from geomech.integrators import lie_euler
+from geomech.locomotion.connection_fields import StokesComparison
 from geomech.locomotion.gaits import Gait
-from geomech.integrators import compose_increments
+from geomech.locomotion.reconstruction import Trajectory, body_velocity_along
+from geomech.locomotion.snake import KinematicSnake
 from geomech.se2 import SE2
-from geomech.locomotion.snake import KinematicSnake, Trajectory
 
-__all__ = ["lie_euler", "convergence_study", "lateral_velocities", "cycle_poses", "five_point_derivative"]
+__all__ = ["convergence_study", "lateral_velocities", "cycle_poses", "five_point_derivative", "comparison_table"]
 
 
 def _check_steps(steps_per_period, where):
     if isinstance(steps_per_period, bool) or not isinstance(steps_per_period, (int, np.integer)) or steps_per_period < 1:
         raise ValueError(f"{where}: argument 'steps_per_period' must be a positive integer, got {steps_per_period!r}")
     return int(steps_per_period)
-
-
-def lie_euler(snake: KinematicSnake, gait: Gait, steps_per_period: int, periods: int = 1, g0: SE2 | None = None) -> SE2:
-    r"""The first-order Lie-Euler method: ``g_{n+1} = g_n exp(h xi(t_n))``.
-
-    The body velocities ``xi(t_n)`` are those of :meth:`~geomech.locomotion.snake.KinematicSnake.simulate` (removable
-    singularities resolved); only the update differs from RKMK4. It stays on SE(2) too,
-    but its error is ``O(h)``.
-
-    Args:
-        snake: a snake with a connection.
-        gait: a periodic gait.
-        steps_per_period: steps per period.
-        periods: whole periods to simulate.
-        g0: initial pose (identity by default).
-
-    Returns:
-        ``SE2`` of batch shape ``(periods * steps_per_period + 1,)``.
-    """
-    where = "lie_euler"
-    m = _check_steps(steps_per_period, where)
-    if isinstance(periods, bool) or not isinstance(periods, (int, np.integer)) or periods < 1:
-        raise ValueError(f"{where}: argument 'periods' must be a positive integer, got {periods!r}")
-    tr = snake.simulate(gait, periods=periods, steps_per_period=m, g0=g0)
-    h = tr.t[1] - tr.t[0]
-    g, _ = compose_increments(tr.g[0], h * tr.xi[:-1])
-    return g
 
 
 def convergence_study(snake: KinematicSnake, gait: Gait, steps=(8, 16, 32, 64, 128), reference_steps: int = 8192) -> dict:
@@ -98,10 +78,12 @@ def convergence_study(snake: KinematicSnake, gait: Gait, steps=(8, 16, 32, 64, 1
         raise ValueError(f"{where}: argument 'reference_steps' must exceed max(steps) = {int(s.max())}, got {ref_m}")
     ref = snake.simulate(gait, periods=1, steps_per_period=ref_m).g[-1].as_matrix()
     errors = {"RKMK4": [], "Lie-Euler": []}
+    xi_fun = lambda t: body_velocity_along(snake, gait, t)  # noqa: E731 - removable crossings resolved
     for m in s:
         m = int(m)
         errors["RKMK4"].append(np.abs(snake.simulate(gait, periods=1, steps_per_period=m).g[-1].as_matrix() - ref).max())
-        errors["Lie-Euler"].append(np.abs(lie_euler(snake, gait, m)[-1].as_matrix() - ref).max())
+        lie_euler_end = lie_euler(xi_fun, 0.0, gait.period, m)[1][-1]
+        errors["Lie-Euler"].append(np.abs(lie_euler_end.as_matrix() - ref).max())
     out = {"steps": s.astype(int), "errors": {k: np.array(v) for k, v in errors.items()}, "order": {}}
     for k, e in out["errors"].items():
         out["order"][k] = float(-np.polyfit(np.log(s), np.log(e), 1)[0])
@@ -118,11 +100,12 @@ def five_point_derivative(values, h: float) -> np.ndarray:
     Returns:
         ``(T - 4, ...)``, fourth-order accurate.
     """
-    f = np.asarray(values, dtype=float)
+    where = "five_point_derivative"
+    f = as_array(values, "values", where=where)
     if f.ndim < 1 or f.shape[0] < 5:
-        raise ValueError(f"five_point_derivative: argument 'values' needs at least 5 samples, got shape {f.shape}")
-    if not np.isfinite(h) or h <= 0:
-        raise ValueError(f"five_point_derivative: argument 'h' must be a positive number, got {h!r}")
+        raise ValueError(f"{where}: argument 'values' needs at least 5 samples, got shape {f.shape}")
+    if not is_real_number(h) or not math.isfinite(h) or h <= 0:
+        raise ValueError(f"{where}: argument 'h' must be a positive number, got {h!r}")
     return (f[:-4] - 8 * f[1:-3] + 8 * f[3:-1] - f[4:]) / (12 * h)
 
 
@@ -143,8 +126,9 @@ def lateral_velocities(trajectory: Trajectory, frames=None) -> tuple[np.ndarray,
         ``(t, {name: (T - 4,)})``: the interior sample times and the lateral velocities.
     """
     where = "lateral_velocities"
-    if not isinstance(trajectory, Trajectory):
-        raise TypeError(f"{where}: argument 'trajectory' must be a Trajectory (KinematicSnake.simulate)")
+    require_instance(trajectory, Trajectory, "trajectory", where=where)
+    if len(trajectory) < 5:
+        raise ValueError(f"{where}: argument 'trajectory' needs at least 5 samples for the five-point stencil, got {len(trajectory)}")
     snake = trajectory.snake
     if frames is None:
         frames = tuple(f"g{i}" for i in range(1, snake.n_links + 1))
@@ -171,9 +155,48 @@ def cycle_poses(trajectory: Trajectory) -> SE2:
     (the connection does not depend on ``g``).
     """
     where = "cycle_poses"
-    if not isinstance(trajectory, Trajectory):
-        raise TypeError(f"{where}: argument 'trajectory' must be a Trajectory (KinematicSnake.simulate)")
+    require_instance(trajectory, Trajectory, "trajectory", where=where)
     d = trajectory.cycle_displacements(_where=where)  # validates whole cycles
     n = d.shape[0]
     m = (len(trajectory) - 1) // n
     return trajectory.g[np.arange(n + 1) * m]
+
+
+def _fmt(v, digits):
+    if not np.isfinite(v):
+        return "undefined"
+    r = round(float(v), digits)
+    return f"{0.0 if r == 0 else r:.{digits}f}"
+
+
+def comparison_table(comparisons: dict, digits: int = 4) -> str:
+    r"""A Markdown table of :class:`~geomech.locomotion.connection_fields.StokesComparison` results, one block of rows per gait.
+
+    Args:
+        comparisons: ``label -> StokesComparison``.
+        digits: decimals shown.
+
+    Returns:
+        MyST/Markdown text.
+    """
+    if not isinstance(comparisons, dict) or not all(isinstance(c, StokesComparison) for c in comparisons.values()):
+        raise TypeError("comparison_table: argument 'comparisons' must be a dict of label -> StokesComparison")
+    if isinstance(digits, bool) or not isinstance(digits, (int, np.integer)) or digits < 0:
+        raise ValueError(f"comparison_table: argument 'digits' must be an integer >= 0, got {digits!r}")
+    rows = [
+        "| gait | quantity | $x$ | $y$ | $\\theta$ |",
+        "|:--|:--|--:|--:|--:|",
+    ]
+    names = (
+        ("line_integral", "line integral $\\oint_\\phi A\\,d\\alpha$ (first order)"),
+        ("height_integral", "$\\iint dA$ over the enclosed region (Stokes)"),
+        ("total_lie_bracket_integral", "$\\iint (dA + [A_1, A_2])$ (second order)"),
+        ("magnus2", "Magnus expansion, two terms (second order)"),
+        ("net", "simulated net displacement (exact)"),
+    )
+    for label, c in comparisons.items():
+        for i, (attr, text) in enumerate(names):
+            vals = getattr(c, attr)
+            cells = " | ".join(_fmt(v, digits) for v in vals)
+            rows.append(f"| {label if i == 0 else ''} | {text} | {cells} |")
+    return "\n".join(rows)

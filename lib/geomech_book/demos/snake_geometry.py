@@ -14,13 +14,13 @@ translation along the link).
 
 * :func:`axle_lines` gives the lines; :func:`axle_line_determinant` the determinant of
   their homogeneous coordinates ``[x_i^T, x_i . p_i]``, which equals the constraint
-  determinant ``D = det(omega_xi)`` of :meth:`~geomech.locomotion.snake.KinematicSnake.constraint_determinant`:
+  determinant ``det(P_xi) = (L/2) D`` of :meth:`~geomech.locomotion.snake.KinematicSnake.constraint_determinant`:
   ``D = 0`` exactly when the three axle lines meet in one point (or are all parallel).
 * :func:`axle_intersections` gives the pairwise meeting points of the axle lines;
   :func:`circumcentre` the centre of the circle through three points (the arc's centre for a
   snake bent into a circular arc).
 * :func:`frozen_shape_motion` gives, on the singular set, the body velocity that the wheels
-  allow with the shape frozen, and :func:`instantaneous_centre` its centre of rotation.
+  allow with the shape frozen, and :func:`frozen_shape_centre` its centre of rotation.
 * :func:`wheel_velocities` gives the velocity of every wheel: along its link, with zero
   lateral component when the constraints hold.
 * :func:`body_jacobians_by_finite_differences` re-derives the Jacobians of paper eqs.
@@ -43,7 +43,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from geomech._validate import as_array
+from geomech._validate import as_array, require_instance, require_se2
+from geomech.velocities import instantaneous_centre
 from geomech.se2 import SE2
 from geomech.locomotion.snake import KinematicSnake
 
@@ -54,20 +55,15 @@ __all__ = [
     "axle_intersections",
     "circumcentre",
     "frozen_shape_motion",
-    "instantaneous_centre",
+    "frozen_shape_centre",
     "wheel_velocities",
     "body_jacobians_by_finite_differences",
 ]
 
 
-def _check_snake(snake, where: str) -> None:
-    if not isinstance(snake, KinematicSnake):
-        raise TypeError(f"{where}: argument 'snake' must be a KinematicSnake, got {type(snake).__name__}")
-
-
 def _check_g_body(g_body, where: str) -> None:
-    if g_body is not None and not isinstance(g_body, SE2):
-        raise TypeError(f"{where}: argument 'g_body' must be an SE2 or None, got {type(g_body).__name__}")
+    if g_body is not None:
+        require_se2(g_body, "g_body", where=where)
 
 
 def axle_lines(snake: KinematicSnake, alpha, g_body: SE2 | None = None) -> tuple:
@@ -90,7 +86,7 @@ def axle_lines(snake: KinematicSnake, alpha, g_body: SE2 | None = None) -> tuple
         ([[1.0, 0.0], [0.0, 0.0], [-1.0, 0.0]], [[-0.0, 1.0], [-0.0, 1.0], [-0.0, 1.0]])
     """
     where = "axle_lines"
-    _check_snake(snake, where)
+    require_instance(snake, KinematicSnake, "snake", where=where)
     _check_g_body(g_body, where)
     poses = snake.link_poses(alpha, g_body)
     idx = [w - 1 for w in snake.wheels]
@@ -119,7 +115,7 @@ def axle_line_determinant(snake: KinematicSnake, alpha) -> np.ndarray:
         ValueError: if the snake does not have exactly three wheels.
     """
     where = "axle_line_determinant"
-    _check_snake(snake, where)
+    require_instance(snake, KinematicSnake, "snake", where=where)
     if len(snake.wheels) != 3:
         raise ValueError(
             f"{where}: argument 'snake' must have exactly three wheels, got wheels on links {list(snake.wheels)}"
@@ -211,10 +207,11 @@ def circumcentre(p1, p2, p3) -> np.ndarray:
 def frozen_shape_motion(snake: KinematicSnake, alpha, *, tol: float = 1e-9) -> np.ndarray:
     r"""On the singular set: the body velocity the wheels allow with the shape frozen.
 
-    With ``alpha_dot = 0`` the constraints read ``omega_xi(alpha) xi = 0``. Off the singular
-    set this forces ``xi = 0``; on it ``omega_xi`` has a null vector, a rotation of the
-    rigid snake about the point where the axle lines meet (or a translation if they are
-    parallel, as for the straight snake). Returned normalised, with ``xi_theta >= 0``.
+    With ``alpha_dot = 0`` the constraints read ``P_xi(alpha) xi = 0`` (``P_xi`` is the block of
+    the first three columns of the Pfaffian matrix, paper eq. (118)). Off the singular set
+    this forces ``xi = 0``; on it ``P_xi`` has a null vector, a rotation of the rigid snake
+    about the point where the axle lines meet (or a translation if they are parallel, as for
+    the straight snake). Returned normalised, with ``xi_theta >= 0``.
 
     Args:
         snake: a snake with exactly three wheels.
@@ -230,7 +227,7 @@ def frozen_shape_motion(snake: KinematicSnake, alpha, *, tol: float = 1e-9) -> n
             snake does not have exactly three wheels.
     """
     where = "frozen_shape_motion"
-    _check_snake(snake, where)
+    require_instance(snake, KinematicSnake, "snake", where=where)
     a = as_array(alpha, "alpha", (snake.n_joints,), where=where)
     if a.ndim != 1:
         raise ValueError(f"{where}: argument 'alpha' must be one shape of shape ({snake.n_joints},), got {a.shape}")
@@ -249,45 +246,37 @@ def frozen_shape_motion(snake: KinematicSnake, alpha, *, tol: float = 1e-9) -> n
     return xi
 
 
-def instantaneous_centre(xi, g_body: SE2 | None = None) -> np.ndarray:
-    r"""The point about which the body frame rotates with body velocity ``xi``.
+def frozen_shape_centre(snake: KinematicSnake, alpha, g_body: SE2 | None = None):
+    r"""The snake's centre of rotation with its shape frozen on the singular set.
 
-    A body velocity ``(v_x, v_y, w)`` with ``w != 0`` is a rotation about the point
-    ``(-v_y / w, v_x / w)`` of the body frame (the point whose velocity
-    ``(v_x - w p_y, v_y + w p_x)`` vanishes).
+    It is the instantaneous centre (:func:`geomech.velocities.instantaneous_centre`) of the
+    body velocity the wheels allow, :func:`frozen_shape_motion`, at the body pose ``g_body``:
+    the common point of the three axle lines.
 
     Args:
-        xi: body velocities ``(..., 3)``.
-        g_body: pose of the body frame; the centre is returned in world coordinates
-            (body-frame coordinates if None).
+        snake: the snake (three wheels).
+        alpha: one shape on the singular set ``D = 0``, shape ``(N - 1,)``.
+        g_body: pose of the body link (identity by default: the centre in body coordinates).
 
     Returns:
-        shape ``(..., 2)``; NaN where ``w = 0`` (a translation).
+        the centre in world coordinates, shape ``(2,)``; None if the allowed motion is a
+        translation (the straight snake: parallel axles).
 
     Example:
-        >>> instantaneous_centre([1.0, 0.0, 0.5]).tolist()
-        [-0.0, 2.0]
+        >>> np.round(frozen_shape_centre(KinematicSnake.paper(), [0.5, 0.5]), 6).tolist()
+        [0.0, 1.958159]
     """
-    where = "instantaneous_centre"
-    x = as_array(xi, "xi", (3,), where=where)
-    _check_g_body(g_body, where)
-    w = x[..., 2]
-    zero = w == 0
-    safe = np.where(zero, 1.0, w)
-    c = np.stack([-x[..., 1] / safe, x[..., 0] / safe], axis=-1)
-    c = np.where(zero[..., None], np.nan, c)
-    if g_body is not None:
-        c = g_body @ c
-    return c
+    g = SE2.identity() if g_body is None else require_se2(g_body, "g_body", where="frozen_shape_centre")
+    return instantaneous_centre(g, frozen_shape_motion(snake, alpha))
 
 
 def wheel_velocities(snake: KinematicSnake, alpha, xi, alpha_dot, g_body: SE2 | None = None) -> dict:
     r"""Velocities of the wheel centres when the body moves with ``xi`` and the joints with ``alpha_dot``.
 
     The body velocity of link ``i`` is ``xi_i = J_i [xi; alpha_dot]`` (paper eqs.
-    (108)-(117)); the wheel at ``g_i`` moves with ``(xi_i^x, xi_i^y)`` in the link's axes,
-    i.e. ``R_i (xi_i^x, xi_i^y)`` in the world. The constraints (paper eq. (118)) say
-    ``xi_i^y = 0``: each wheel moves along its link.
+    (108)-(117)); the wheel at ``g_i`` moves with ``((xi_i)_x, (xi_i)_y)`` in the link's axes,
+    i.e. ``R_i ((xi_i)_x, (xi_i)_y)`` in the world. The constraints (paper eq. (118)) say
+    ``(xi_i)_y = 0``: each wheel moves along its link.
 
     Args:
         snake: the snake.
@@ -311,7 +300,7 @@ def wheel_velocities(snake: KinematicSnake, alpha, xi, alpha_dot, g_body: SE2 | 
         True
     """
     where = "wheel_velocities"
-    _check_snake(snake, where)
+    require_instance(snake, KinematicSnake, "snake", where=where)
     _check_g_body(g_body, where)
     vel = snake.link_velocities(alpha, xi, alpha_dot)  # (..., N, 3) body velocities of link centres
     idx = [w - 1 for w in snake.wheels]
@@ -344,7 +333,7 @@ def body_jacobians_by_finite_differences(snake: KinematicSnake, alpha, eps: floa
         shape ``(N, 3, N + 2)``, like ``snake.body_jacobians(alpha)``.
     """
     where = "body_jacobians_by_finite_differences"
-    _check_snake(snake, where)
+    require_instance(snake, KinematicSnake, "snake", where=where)
     a = as_array(alpha, "alpha", (snake.n_joints,), where=where)
     if a.ndim != 1:
         raise ValueError(f"{where}: argument 'alpha' must be one shape of shape ({snake.n_joints},), got {a.shape}")

@@ -6,7 +6,7 @@ import numpy as np
 
 from geomech_book.plotting import BODY_OUTLINE, OKABE_ITO, draw_frame, new_axes
 from geomech.se2 import SE2
-from geomech_book.explorers.base import Explorer
+from geomech_book.explorers.base import Explorer, axes_content
 
 __all__ = ["ActionsExplorer"]
 
@@ -73,6 +73,10 @@ class ActionsExplorer(Explorer):
         ax.legend(loc="lower left", fontsize=8)
         self.axes = ax
         return fig
+
+    def dynamic_artists(self) -> list:
+        """The frames, bodies and labels (the limits stay): blitted."""
+        return axes_content(self.axes)
 
     def _redraw(self):
         length = 0.6

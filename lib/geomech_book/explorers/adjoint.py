@@ -6,7 +6,7 @@ import numpy as np
 
 from geomech_book.figures.adjoint import DEFAULT_POSE, DEFAULT_TWIST, VelocityFieldPanel
 from geomech.se2 import SE2
-from geomech_book.explorers.base import Explorer
+from geomech_book.explorers.base import Explorer, axes_content
 
 __all__ = ["SpatialVelocityExplorer"]
 
@@ -15,13 +15,13 @@ class SpatialVelocityExplorer(Explorer):
     r"""A rigid body's velocity field, its spatial velocity and its instantaneous centre.
 
     Sliders set the pose ``g = (x, y, theta)`` and the body velocity
-    ``xi_b = (v_x, v_y, omega)``. The figure (a
+    ``xi_b = (xi_x, xi_y, xi_theta)`` (slider keys ``vx``, ``vy``, ``omega``). The figure (a
     :class:`geomech_book.figures.adjoint.VelocityFieldPanel`) draws the body, the velocity field of
     its points on a grid (:func:`geomech.velocities.velocity_field`), the imaginary body
     point at the world origin with its velocity, which is the linear part of
     ``xi_s = Ad_g xi_b`` (paper eqs. (87), (94)), the velocity of the body frame's origin, and
     the instantaneous centre of rotation (:func:`geomech.velocities.instantaneous_centre`;
-    none when ``omega = 0``). ``model()`` returns the data drawn.
+    none when ``xi_theta = 0``). ``model()`` returns the data drawn.
 
     Example:
         >>> ex = SpatialVelocityExplorer()
@@ -35,9 +35,9 @@ class SpatialVelocityExplorer(Explorer):
         "x": ("g: x", -2.5, 2.5, 0.05, DEFAULT_POSE[0]),
         "y": ("g: y", -2.5, 2.5, 0.05, DEFAULT_POSE[1]),
         "theta": ("g: θ (rad)", -np.pi, np.pi, 0.01, DEFAULT_POSE[2]),
-        "vx": ("ξᵇ: v_x", -2.0, 2.0, 0.05, DEFAULT_TWIST[0]),
-        "vy": ("ξᵇ: v_y", -2.0, 2.0, 0.05, DEFAULT_TWIST[1]),
-        "omega": ("ξᵇ: ω (rad/s)", -1.5, 1.5, 0.01, DEFAULT_TWIST[2]),
+        "vx": ("ξᵇ_x", -2.0, 2.0, 0.05, DEFAULT_TWIST[0]),
+        "vy": ("ξᵇ_y", -2.0, 2.0, 0.05, DEFAULT_TWIST[1]),
+        "omega": ("ξᵇ_θ (rad/s)", -1.5, 1.5, 0.01, DEFAULT_TWIST[2]),
     }
 
     def _layout_controls(self, W):
@@ -65,6 +65,10 @@ class SpatialVelocityExplorer(Explorer):
         fig.tight_layout()
         self.axes = ax
         return fig
+
+    def dynamic_artists(self) -> list:
+        """The field, the body and its velocities (the limits stay): blitted."""
+        return axes_content(self.axes)
 
     def _redraw(self):
         self.panel.update(*self.pose_and_twist())

@@ -13,8 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from geomech.locomotion.gaits import EllipseGait
-from geomech_book.figures.snake_gaits import update_snake
-from geomech_book.explorers.snake_gaits import SnakeGaitExplorer
+from geomech_book.explorers.snake_gaits import SnakeGaitExplorer, snake_artists
 
 __all__ = ["SnakeApp"]
 
@@ -89,10 +88,29 @@ class SnakeApp(SnakeGaitExplorer):
         out["time_index"] = None if tr is None else int(round(self.values["time"] / 100.0 * (len(tr) - 1)))
         return out
 
+    #: The simulation key of the motion drawn last (see :meth:`dynamic_artists`).
+    _drawn_motion = None
+
+    def dynamic_artists(self) -> list:
+        """While the motion stays (the time slider, the play button), only the snake and its title.
+
+        When the gait changes, the gait on the field and the whole motion panel, as in
+        :class:`~geomech_book.explorers.snake_gaits.SnakeGaitExplorer`.
+        """
+        if self._motion_moved:
+            return super().dynamic_artists()
+        return [*snake_artists(self.snake_end), self.axes[1].title]
+
+    def static_key(self):
+        """The field component, and the motion drawn while only the time moves."""
+        return (super().static_key(), None if self._motion_moved else self._drawn_motion)
+
     def _redraw(self):
+        key = self._simulation_key()
+        self._motion_moved, self._drawn_motion = key != self._drawn_motion, key
         super()._redraw()
         m = self.model()
         tr, k = m["trajectory"], m["time_index"]
         if tr is not None:
-            update_snake(self.snake_end, self.snake, tr.alpha[k], tr.g[k])
+            self.snake_end.update(tr.alpha[k], tr.g[k])
             self.axes[1].set_title(f"the snake at t = {tr.t[k]:.2f} s of its cycle (grey: t = 0)", fontsize=10)

@@ -11,10 +11,11 @@ from geomech_book.figures.lifted import (
     DEFAULT_H,
     VelocityGlyph,
 )
-from geomech_book.demos.lifted import SIDES, velocities_before_after
+from geomech.velocities import SIDES
+from geomech_book.demos.lifted import velocities_before_after
 from geomech_book.plotting import BODY_OUTLINE, draw_frame, new_axes
 from geomech.se2 import SE2
-from geomech_book.explorers.base import Explorer
+from geomech_book.explorers.base import Explorer, axes_content
 
 __all__ = ["LiftedActionsExplorer"]
 
@@ -121,16 +122,13 @@ class LiftedActionsExplorer(Explorer):
                 finite.
             TypeError: for an unknown parameter.
         """
+        where = f"{type(self).__name__}.set"
+        others = {}
         if action is not None:
-            self._check_action(action, f"{type(self).__name__}.set")
-            # validate the slider values before changing anything
-            for name, value in values.items():
-                if name not in self.controls:
-                    raise TypeError(f"{type(self).__name__}.set: unknown parameter {name!r}; "
-                                    f"expected one of {sorted(self.controls) + ['action']}")
-            with self._hold():
-                self.action_control.value = action
-        applied = super().set(**values)
+            self._check_action(action, where)
+            others["action"] = (self.action_control, action)
+        applied, notes = self._checked(values, where)
+        self._apply(applied, notes, **others)
         if action is not None:
             applied["action"] = action
         return applied
@@ -222,6 +220,10 @@ class LiftedActionsExplorer(Explorer):
                                facecolor="#DCEFFA", edgecolor="none", zorder=0)
         tax.add_patch(self._band)
         return fig
+
+    def dynamic_artists(self) -> list:
+        """The plot's content and title, and the table (the limits stay): blitted."""
+        return [*axes_content(self.axes), self.title, *axes_content(self.table_axes)]
 
     def _set_frame(self, art, g: SE2, length: float = 0.6, label_at=(-0.25, -0.32)) -> None:
         o = g @ np.zeros(2)

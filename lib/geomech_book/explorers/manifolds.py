@@ -11,29 +11,16 @@ from __future__ import annotations
 import numpy as np
 
 from geomech import manifolds
+from geomech_book.demos import manifolds as manifold_demos
 from geomech_book.plotting import OKABE_ITO
-from geomech_book.plotting3d import add_3d_axes, split_visible, style_3d, tint, torus_mesh
+from geomech_book.plotting3d import add_3d_axes, split_visible
+from geomech_book.figures.manifolds import AZIM, ELEV, MAJOR, MINOR, draw_torus, style_torus_axes
 from geomech_book.explorers.base import Explorer
 
-__all__ = ["ArmTorusExplorer", "TorusCurveExplorer", "style_torus_axes", "draw_torus", "arrow_polyline"]
+__all__ = ["ArmTorusExplorer", "TorusCurveExplorer", "arrow_polyline"]
 
-#: Radii of the torus drawn by the explorers and the chapter's figures.
-MAJOR, MINOR = 2.0, 0.8
-#: The fixed view of the 3-D torus panels (degrees).
-ELEV, AZIM = 38.0, -60.0
 #: Colours: joint 1 / theta_1, joint 2 / theta_2, the configuration point.
 C1, C2, CP = OKABE_ITO["blue"], OKABE_ITO["vermillion"], OKABE_ITO["black"]
-
-
-def style_torus_axes(ax, major: float = MAJOR, minor: float = MINOR, title: str | None = None):
-    """Equal aspect, fixed limits and the fixed view ``ELEV``, ``AZIM`` for a 3-D axes showing the torus."""
-    style_3d(ax, major + minor, elev=ELEV, azim=AZIM, zoom=1.45, title=title)
-
-
-def draw_torus(ax, major: float = MAJOR, minor: float = MINOR, color=OKABE_ITO["sky"]):
-    """The torus as an opaque, lightly tinted, shaded surface (drawn first: ``zorder`` 0)."""
-    X, Y, Z = torus_mesh(36, 18, major, minor)
-    return ax.plot_surface(X, Y, Z, color=tint(color, 0.6), linewidth=0, antialiased=False, shade=True, zorder=0)
 
 
 def _torus_normals(q):
@@ -78,7 +65,7 @@ class ArmTorusExplorer(Explorer):
         "theta1": ("joint 1: θ₁ (rad)", -np.pi, np.pi, 0.01, 0.6),
         "theta2": ("joint 2: θ₂ (rad)", -np.pi, np.pi, 0.01, 1.2),
     }
-    ARM = manifolds.TwoLinkArm(1.0, 0.7)
+    ARM = manifold_demos.TwoLinkArm(1.0, 0.7)
     N_CIRCLE = 73
 
     def model(self) -> dict:
@@ -169,6 +156,10 @@ class ArmTorusExplorer(Explorer):
         self.axes = {"arm": ax_arm, "chart": ax_sq, "torus": ax_t}
         return fig
 
+    def dynamic_artists(self) -> list:
+        """Everything but the axes, the torus and the legend: blitted (see :meth:`~geomech_book.explorers.base.Explorer.render_png`)."""
+        return list(self._artists.values())
+
     def _redraw(self):
         m = self.model()
         a = self._artists
@@ -230,7 +221,7 @@ class TorusCurveExplorer(Explorer):
     leaves the square and re-enters on the opposite side) with the tangent vector's
     components ``x'(t) = (p, q)``. Right: the curve ``E(x(t))`` on the embedded torus
     (hidden parts dashed) with the tangent vector ``DE(x(t)) (p, q)``
-    (:class:`geomech.manifolds.TorusLine`). Both arrows are drawn scaled by
+    (:class:`geomech_book.demos.manifolds.TorusLine`). Both arrows are drawn scaled by
     ``ARROW_SCALE``. ``model()`` returns what is drawn.
     """
 
@@ -243,12 +234,12 @@ class TorusCurveExplorer(Explorer):
     N_SAMPLES = 721
 
     def model(self) -> dict:
-        """``line`` (a :class:`~geomech.manifolds.TorusLine`), the chart ``coordinates``
+        """``line`` (a :class:`~geomech_book.demos.manifolds.TorusLine`), the chart ``coordinates``
         (wrapped) and ``velocity`` at ``t``, the ``point`` and ``tangent`` in ``R^3``, the
         sampled ``curve_chart`` (wrapped, NaN at the jumps) and ``curve_torus`` with its
         ``curve_visible`` mask, and ``point_visible``."""
         v = self.values
-        line = manifolds.TorusLine((v["p"], v["q"]), major=MAJOR, minor=MINOR)
+        line = manifold_demos.TorusLine((v["p"], v["q"]), major=MAJOR, minor=MINOR)
         ts = np.linspace(0.0, 2 * np.pi, self.N_SAMPLES)
         qs = line.coordinates(ts)
         x = line.coordinates(v["t"])
@@ -260,7 +251,7 @@ class TorusCurveExplorer(Explorer):
             "point": line.point(v["t"]),
             "tangent": line.tangent(v["t"]),
             "point_visible": bool(split_visible(line.point(v["t"])[None], _torus_normals(x[None]), ELEV, AZIM)[2][0]),
-            "curve_chart": manifolds.wrap_polyline(qs),
+            "curve_chart": manifold_demos.wrap_polyline(qs),
             "curve_torus": line.point(ts),
             "curve_visible": split_visible(line.point(ts), _torus_normals(qs), ELEV, AZIM)[2],
         }
@@ -292,6 +283,10 @@ class TorusCurveExplorer(Explorer):
         self._artists = a
         self.axes = {"chart": ax_sq, "torus": ax_t}
         return fig
+
+    def dynamic_artists(self) -> list:
+        """The curve, point, arrows and the two titles: blitted (see :meth:`~geomech_book.explorers.base.Explorer.render_png`)."""
+        return [*self._artists.values(), self.axes["chart"].title, self.axes["torus"].title]
 
     def _redraw(self):
         m = self.model()

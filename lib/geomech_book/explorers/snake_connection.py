@@ -9,7 +9,7 @@ import numpy as np
 from geomech_book.figures.snake_frames import SnakeArtist
 from geomech_book.plotting import OKABE_ITO, new_axes
 from geomech.locomotion.snake import KinematicSnake
-from geomech_book.explorers.base import Explorer
+from geomech_book.explorers.base import Explorer, axes_content
 
 __all__ = ["SnakeVelocityExplorer", "NEAR_SINGULAR"]
 
@@ -127,8 +127,27 @@ class SnakeVelocityExplorer(Explorer):
         self.axes = ax
         return fig
 
+    #: The shape drawn last (see :meth:`dynamic_artists`).
+    _drawn_shape = None
+
+    def dynamic_artists(self) -> list:
+        """The snake, the wheel velocities and the readouts (the limits stay): blitted.
+
+        While the shape stays (only the joint speeds move), only the wheel velocities and the
+        readouts are redrawn.
+        """
+        if self._shape_moved:
+            return axes_content(self.axes)
+        return [self.quiver, self.readout, self.alert]
+
+    def static_key(self):
+        """The shape drawn, while only the joint speeds move."""
+        return None if self._shape_moved else self._drawn_shape
+
     def _redraw(self):
         m = self.model()
+        shape = tuple(m["alpha"])
+        self._shape_moved, self._drawn_shape = shape != self._drawn_shape, shape
         self.artist.update(m["alpha"])
         vel = np.nan_to_num(m["wheel_velocities"]) * self.ARROW_TIME
         self.quiver.set_offsets(m["wheel_points"])

@@ -8,7 +8,7 @@ from geomech_book.figures.snake_frames import SnakeArtist
 from geomech_book.plotting import draw_frame, new_axes
 from geomech.se2 import SE2
 from geomech.locomotion.snake import KinematicSnake
-from geomech_book.explorers.base import Explorer
+from geomech_book.explorers.base import Explorer, axes_content
 
 __all__ = ["SnakeFramesExplorer"]
 
@@ -76,6 +76,10 @@ class SnakeFramesExplorer(Explorer):
         ax.legend(loc="lower right", fontsize=8, framealpha=0.9)
         self.axes = ax
         return fig
+
+    def dynamic_artists(self) -> list:
+        """The snake and its frames (the limits stay): blitted."""
+        return axes_content(self.axes)
 
     def _redraw(self):
         m = self.model()

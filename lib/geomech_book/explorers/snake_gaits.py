@@ -7,63 +7,21 @@ import numpy as np
 from geomech.locomotion import connection_fields
 from geomech_book.figures.snake_gaits import (
     ARROW_COLOR,
-    LINK_COLORS,
     SINGULAR_COLOR,
-    draw_snake,
-    update_snake,
 )
+from geomech_book.figures.snake_frames import SnakeArtist
 from geomech.locomotion.gaits import paper_gait
 from geomech_book.plotting import OKABE_ITO
 from geomech.locomotion.snake import KinematicSnake
-from geomech_book.explorers.base import Explorer
+from geomech_book.explorers.base import ChoiceMixin, Explorer, fixed_width, wrap_lines
 
-__all__ = ["SnakeGaitExplorer", "ChoiceMixin"]
+__all__ = ["SnakeGaitExplorer", "snake_artists"]
 
 
-class ChoiceMixin:
-    """Dropdown controls next to the base class's sliders (``choices``), settable through ``set``.
-
-    Subclasses define ``CHOICES = {name: (description, ((label, value), ...), default)}`` and
-    call ``_init_choices`` before ``Explorer.__init__``.
-    """
-
-    CHOICES: dict = {}
-
-    def _init_choices(self, given: dict):
-        import ipywidgets as W
-
-        self.choices = {}
-        for name, (desc, options, default) in self.CHOICES.items():
-            value = given.pop(name, default)
-            self._check_choice(name, value, where=type(self).__name__)
-            self.choices[name] = W.Dropdown(options=list(options), value=value, description=desc,
-                                            style={"description_width": "initial"})
-
-    def _observe_choices(self):
-        for c in self.choices.values():
-            c.observe(self._on_change, names="value")
-
-    def _check_choice(self, name, value, where):
-        allowed = [v for _, v in self.CHOICES[name][1]]
-        if value not in allowed:
-            raise ValueError(f"{where}: argument {name!r} must be one of {allowed}, got {value!r}")
-
-    def set(self, **values) -> dict:
-        """Set sliders (clamped, reported) and dropdowns (validated) at once, with one redraw."""
-        picked = {k: values.pop(k) for k in list(values) if k in self.CHOICES}
-        for name, value in picked.items():
-            self._check_choice(name, value, where=f"{type(self).__name__}.set")
-        with self._hold():
-            for name, value in picked.items():
-                self.choices[name].value = value
-        applied = super().set(**values)
-        applied.update(picked)
-        return applied
-
-    @property
-    def choice_values(self) -> dict:
-        """The current dropdown values."""
-        return {k: c.value for k, c in self.choices.items()}
+def snake_artists(snake: SnakeArtist) -> list:
+    """Every matplotlib artist of a :class:`~geomech_book.figures.snake_frames.SnakeArtist`."""
+    frame_artists = [a for art in snake.frames.values() for a in art.values() if a is not None]
+    return [*snake.links, *snake.axles, *snake.wheels, snake.joints, *frame_artists]
 
 
 class SnakeGaitExplorer(ChoiceMixin, Explorer):
@@ -107,7 +65,6 @@ class SnakeGaitExplorer(ChoiceMixin, Explorer):
         if snake is not None and not isinstance(snake, KinematicSnake):
             raise TypeError(f"SnakeGaitExplorer: argument 'snake' must be a KinematicSnake, got {type(snake).__name__}")
         self.snake = KinematicSnake.paper() if snake is None else snake
-        connection_fields._check_snake(self.snake, "SnakeGaitExplorer")
         self._grid = connection_fields.shape_grid(np.radians(self.LIMIT_DEG), self.GRID)
         self._fields = {name: connection_fields.connection_field(self.snake, self._grid, name) for name in connection_fields.COMPONENTS}
         self._spacing = 2 * self.LIMIT_DEG / (self.GRID - 1)
@@ -187,11 +144,9 @@ class SnakeGaitExplorer(ChoiceMixin, Explorer):
         ax.legend(loc="upper right", fontsize=7)
         self.field_title = ax.set_title("", fontsize=10)
         (self.path_line,) = bx.plot([], [], color="black", lw=1.6, zorder=6, label="path of $g_2$ over one cycle")
-        self.snake_start = draw_snake(bx, self.snake, [0.0, 0.0], lw=3.0, outer_color="0.7", zorder=3)
-        self.snake_end = draw_snake(bx, self.snake, [0.0, 0.0], lw=3.5, zorder=4)
-        for group in (self.snake_start,):
-            for ln in group["links"]:
-                ln.set_color("0.7")
+        self.snake_start = SnakeArtist(bx, self.snake, frames=(), axles=False, lw=3.0, link_alpha=1.0, color="0.7",
+                                       zorder=3)
+        self.snake_end = SnakeArtist(bx, self.snake, frames=(), axles=False, lw=3.5, link_alpha=1.0, zorder=4)
         self.net_arrow = bx.quiver([0.0], [0.0], [0.0], [0.0], color=OKABE_ITO["vermillion"], angles="xy",
                                    scale_units="xy", scale=1.0, width=0.008, zorder=7)
         self.text = bx.text(0.0, -0.16, "", transform=bx.transAxes, fontsize=8.5, va="top", family="monospace",
@@ -205,6 +160,14 @@ class SnakeGaitExplorer(ChoiceMixin, Explorer):
         self.axes = (ax, bx)
         return fig
 
+    def dynamic_artists(self) -> list:
+        """The gait's artists on the field, and the whole motion panel (its limits follow the path)."""
+        return [self.gait_line, self.sense, self.point_markers, *self.point_labels, self.axes[1]]
+
+    def static_key(self):
+        """The field drawn underneath (the arrows and the panel's title) follows the component."""
+        return self.choice_values["component"]
+
     def _redraw(self):
         m = self.model()
         comp = m["component"]
@@ -212,7 +175,7 @@ class SnakeGaitExplorer(ChoiceMixin, Explorer):
         self.quiver.set_UVC(a[..., 0], a[..., 1])
         tex = {"x": "x", "y": "y", "theta": r"\theta"}[comp]
         zero = " (identically zero)" if np.all(m["field"][np.isfinite(m["field"])] == 0) else ""
-        self.field_title.set_text(f"field $\\vec{{A}}^{{\\,{tex}}}$, $\\xi_{{{tex}}} = \\vec{{A}}^{{\\,{tex}}}"
+        self.field_title.set_text(f"field $\\vec{{\\mathbb{{A}}}}^{{\\,{tex}}}$, $\\xi_{{{tex}}} = \\vec{{\\mathbb{{A}}}}^{{\\,{tex}}}"
                                   f"\\cdot\\dot\\alpha${zero}")
         t, curve = m["curve"]
         deg = np.degrees(curve)
@@ -234,12 +197,12 @@ class SnakeGaitExplorer(ChoiceMixin, Explorer):
         if tr is None:
             self.path_line.set_data([], [])
             self.net_arrow.set_UVC([0.0], [0.0])
-            self.text.set_text("no motion:\n" + "\n".join(_wrap(m["error"], 60)))
+            self.text.set_text("no motion:\n" + wrap_lines(m["error"], 60))
             self.status.value = (self.status.value + " " if self.status.value else "") + (
                 "<span style='color:#D55E00'>This gait cannot be simulated: " + m["error"] + "</span>")
             return
-        update_snake(self.snake_start, self.snake, tr.alpha[0], tr.g[0])
-        update_snake(self.snake_end, self.snake, tr.alpha[-1], tr.g[-1])
+        self.snake_start.update(tr.alpha[0], tr.g[0])
+        self.snake_end.update(tr.alpha[-1], tr.g[-1])
         self.path_line.set_data(tr.x, tr.y)
         d, li = m["net"], m["line_integral"]
         self.net_arrow.set_offsets([[tr.x[0], tr.y[0]]])
@@ -247,27 +210,16 @@ class SnakeGaitExplorer(ChoiceMixin, Explorer):
         self.net_arrow.set_UVC([p_end[0] - tr.x[0]], [p_end[1] - tr.y[0]])
         self.text.set_text(
             "net per cycle   x        y        θ\n"
-            f"simulated    {_f(d[0])} {_f(d[1])} {_f(d[2])}\n"
-            f"line integral{_f(li[0])} {_f(li[1])} {_f(li[2])}\n"
+            f"simulated    {fixed_width(d[0])} {fixed_width(d[1])} {fixed_width(d[2])}\n"
+            f"line integral{fixed_width(li[0])} {fixed_width(li[1])} {fixed_width(li[2])}\n"
             f"D = 0 crossed {len(tr.singular_crossings)} times"
         )
         pts = np.concatenate([
-            self.snake_start["links"][0].get_xydata(), self.snake_end["links"][0].get_xydata(),
+            self.snake_start.links[0].get_xydata(), self.snake_end.links[0].get_xydata(),
             np.column_stack([tr.x, tr.y]),
-            *[ln.get_xydata() for ln in self.snake_start["links"] + self.snake_end["links"]],
+            *[ln.get_xydata() for ln in self.snake_start.links + self.snake_end.links],
         ])
         lo, hi = pts.min(axis=0), pts.max(axis=0)
         c, half = 0.5 * (lo + hi), 0.5 * max(hi[0] - lo[0], 2.0 * (hi[1] - lo[1])) + 0.4
         bx.set_xlim(c[0] - half, c[0] + half)
         bx.set_ylim(c[1] - 0.75 * half, c[1] + 0.75 * half)
-
-
-def _f(v) -> str:
-    r = round(float(v), 4)
-    return f"{0.0 if r == 0 else r:8.4f}"
-
-
-def _wrap(text: str, width: int) -> list:
-    import textwrap
-
-    return textwrap.wrap(text, width)

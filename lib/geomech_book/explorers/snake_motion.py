@@ -5,12 +5,11 @@ from __future__ import annotations
 import numpy as np
 
 from geomech_book.demos import motion as motion_demos
-from geomech_book.figures.snake_gaits import draw_snake, update_snake
+from geomech_book.figures.snake_frames import SnakeArtist
 from geomech.locomotion.gaits import paper_gait
 from geomech_book.plotting import OKABE_ITO
 from geomech.locomotion.snake import KinematicSnake
-from geomech_book.explorers.base import Explorer
-from geomech_book.explorers.snake_gaits import ChoiceMixin, _f, _wrap
+from geomech_book.explorers.base import ChoiceMixin, Explorer, fixed_width, wrap_lines
 
 __all__ = ["SnakeMotionExplorer"]
 
@@ -98,18 +97,17 @@ class SnakeMotionExplorer(ChoiceMixin, Explorer):
         (self.path_line,) = ax.plot([], [], color="black", lw=1.5, zorder=6, label="path of $g_2$")
         (self.cycle_markers,) = ax.plot([], [], "o", color=OKABE_ITO["vermillion"], ms=5, zorder=7,
                                         label="$g(kT)$")
-        self.snakes = [draw_snake(ax, self.snake, [0.0, 0.0], lw=2.5, outer_color="0.72", zorder=3)
-                       for _ in range(self.MAX_CYCLES)]
-        for s in self.snakes:
-            for ln in s["links"]:
-                ln.set_color("0.72")
-        self.snake_last = draw_snake(ax, self.snake, [0.0, 0.0], lw=3.5, zorder=4)
+        self.snakes = [SnakeArtist(ax, self.snake, frames=(), axles=False, lw=2.5, link_alpha=1.0, color="0.72",
+                                   zorder=3) for _ in range(self.MAX_CYCLES)]
+        self.snake_last = SnakeArtist(ax, self.snake, frames=(), axles=False, lw=3.5, link_alpha=1.0, zorder=4)
         ax.set_aspect("equal")
         ax.grid(True, lw=0.4, alpha=0.5)
         ax.set_xlabel("$x$ (world, $L$)")
         ax.set_ylabel("$y$ (world, $L$)")
         ax.legend(loc="upper left", fontsize=7)
-        self.title = ax.set_title("", fontsize=10)
+        # placed at the top (y = 1, where matplotlib puts it: no ticks above), so matplotlib does not
+        # measure the axes' ticks on every redraw to place it
+        self.title = ax.set_title("", fontsize=10, y=1.0)
         self.time_lines = []
         for bx, lab in zip(self.time_axes, ("$x$", "$y$", r"$\theta$ (deg)")):
             (ln,) = bx.plot([], [], color=OKABE_ITO["blue"], lw=1.5)
@@ -123,31 +121,45 @@ class SnakeMotionExplorer(ChoiceMixin, Explorer):
         self.axes = ax
         return fig
 
+    #: The number of cycles drawn last (see :meth:`dynamic_artists`).
+    _drawn_cycles = None
+
+    def dynamic_artists(self) -> list:
+        """The path panel whole, and the time plots whole if the number of cycles moved.
+
+        Otherwise their time axes stay, and only their value axes and curves are redrawn.
+        """
+        if self._cycles_moved:
+            return [self.axes, *self.time_axes]
+        return [self.axes, *(a for bx, line in zip(self.time_axes, self.time_lines) for a in (bx.yaxis, line))]
+
+    def static_key(self):
+        """The number of cycles (the time plots' horizontal axes) while it stays."""
+        return None if self._cycles_moved else self._drawn_cycles
+
     def _redraw(self):
         m = self.model()
         tr, n = m["trajectory"], m["cycles"]
+        self._cycles_moved, self._drawn_cycles = n != self._drawn_cycles, n
         ax = self.axes
         if tr is None:
             self.path_line.set_data([], [])
             self.cycle_markers.set_data([], [])
             for s in self.snakes:
-                for art in s["links"] + s["wheels"] + [s["joints"]]:
-                    art.set_visible(False)
+                s.set_visible(False)
             for ln in self.time_lines:
                 ln.set_data([], [])
-            self.text.set_text("no motion:\n" + "\n".join(_wrap(m["error"], 70)))
+            self.text.set_text("no motion:\n" + wrap_lines(m["error"], 70))
             self.status.value = (self.status.value + " " if self.status.value else "") + (
                 "<span style='color:#D55E00'>This gait cannot be simulated: " + m["error"] + "</span>")
             return
         gk = m["cycle_poses"]
         M = self.STEPS_PER_PERIOD
         for k, s in enumerate(self.snakes):
-            visible = k < n
-            for art in s["links"] + s["wheels"] + [s["joints"]]:
-                art.set_visible(visible)
-            if visible:
-                update_snake(s, self.snake, tr.alpha[k * M], tr.g[k * M])
-        update_snake(self.snake_last, self.snake, tr.alpha[-1], tr.g[-1])
+            s.set_visible(k < n)
+            if k < n:
+                s.update(tr.alpha[k * M], tr.g[k * M])
+        self.snake_last.update(tr.alpha[-1], tr.g[-1])
         self.path_line.set_data(tr.x, tr.y)
         p = gk.translation()
         self.cycle_markers.set_data(p[:, 0], p[:, 1])
@@ -161,12 +173,12 @@ class SnakeMotionExplorer(ChoiceMixin, Explorer):
         d = m["net"]
         self.title.set_text(f"{n} cycle(s) of {m['gait'].name.replace('paper eq. (121), ', '')}")
         self.text.set_text(
-            f"net per cycle g(T):  x = {_f(d[0])}  y = {_f(d[1])}  θ = {_f(d[2])}\n"
-            f"after n = {n} cycles: g(nT) = ({_f(p[-1, 0])}, {_f(p[-1, 1])}, {_f(tr.theta[-1])})\n"
+            f"net per cycle g(T):  x = {fixed_width(d[0])}  y = {fixed_width(d[1])}  θ = {fixed_width(d[2])}\n"
+            f"after n = {n} cycles: g(nT) = ({fixed_width(p[-1, 0])}, {fixed_width(p[-1, 1])}, {fixed_width(tr.theta[-1])})\n"
             f"max |g(nT) - g(T)^n| = {m['power_error']:.1e}"
         )
         pts = np.concatenate([np.column_stack([tr.x, tr.y])]
-                             + [ln.get_xydata() for s in self.snakes[:n] + [self.snake_last] for ln in s["links"]])
+                             + [ln.get_xydata() for s in self.snakes[:n] + [self.snake_last] for ln in s.links])
         lo, hi = pts.min(axis=0), pts.max(axis=0)
         c = 0.5 * (lo + hi)
         half = 0.5 * max(hi[0] - lo[0], 1.4 * (hi[1] - lo[1])) + 0.4

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from geomech_book.plotting import (
+    pyplot,
     OKABE_ITO,
     arc,
     arrow,
@@ -18,11 +19,6 @@ from geomech.se2 import SE2
 
 __all__ = ["figure4"]
 
-
-def _plt():
-    import matplotlib.pyplot as plt
-
-    return plt
 
 
 def figure4(g: SE2 | None = None, h: SE2 | None = None):
@@ -51,7 +47,7 @@ def figure4(g: SE2 | None = None, h: SE2 | None = None):
     T, R = decompose_translation_rotation(h)
     left = [g, R @ g, T @ R @ g]
     right = [g, g @ T, g @ T @ R]
-    plt = _plt()
+    plt = pyplot()
     fig, axes = plt.subplots(1, 2, figsize=(10, 4.8))
     colors = [OKABE_ITO["blue"], OKABE_ITO["orange"], OKABE_ITO["vermillion"]]
     limits = auto_limits(left + right + [SE2.identity()])

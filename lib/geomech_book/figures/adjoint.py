@@ -20,7 +20,7 @@ from __future__ import annotations
 import numpy as np
 
 from geomech._validate import as_array
-from geomech_book.plotting import BODY_OUTLINE, OKABE_ITO, new_axes
+from geomech_book.plotting import pyplot, BODY_OUTLINE, OKABE_ITO, new_axes
 from geomech.velocities import instantaneous_centre, velocity_field
 from geomech_book.plotting import grid
 from geomech.se2 import SE2
@@ -35,7 +35,7 @@ __all__ = [
 
 #: The default pose ``(x, y, theta)`` of the chapter's figures and explorer.
 DEFAULT_POSE = (-1.8, 0.2, -np.pi / 6)
-#: The default body velocity ``(v_x, v_y, omega)``.
+#: The default body velocity ``(xi_x, xi_y, xi_theta)``.
 DEFAULT_TWIST = (1.0, 0.0, 0.6)
 
 #: The body outline drawn by the panel: the book's outline, 1.5 times larger.
@@ -49,11 +49,6 @@ COLORS = {
     "extension": "0.45",
 }
 
-
-def _plt():
-    import matplotlib.pyplot as plt
-
-    return plt
 
 
 def _single_pose(g, name: str, where: str) -> SE2:
@@ -191,7 +186,7 @@ class VelocityFieldPanel:
         if c is None:
             a["centre"].set_data([], [])
             a["centre_circle"].set_data([], [])
-            centre_text = "c: none (omega = 0)"
+            centre_text = "c: none (xi_theta = 0)"
         else:
             a["centre"].set_data([c[0]], [c[1]])
             r = float(np.hypot(*c))
@@ -212,7 +207,7 @@ def velocity_field_figure(g: SE2 | None = None, xi_b=None, extent=(-3.0, 3.0, -3
     r"""The velocity field of a moving rigid body, its spatial velocity and its instantaneous centre.
 
     The body at ``g`` moves with body velocity ``xi_b``. Drawn to scale: the field
-    ``v(p) = omega J (p - o) + R(theta) (v_x, v_y)`` on a grid (colour = speed); the
+    ``v(p) = xi_theta J (p - o) + R(theta) (xi_x, xi_y)`` on a grid (colour = speed); the
     (imaginary) body point at the world origin and its velocity, the linear part of
     ``xi_s = Ad_g xi_b`` (paper eqs. (87), (94)); the velocity of the body frame's origin; and
     the instantaneous centre ``c`` with the circle about it through the world origin.
@@ -230,13 +225,13 @@ def velocity_field_figure(g: SE2 | None = None, xi_b=None, extent=(-3.0, 3.0, -3
     """
     g = SE2.from_xy_theta(*DEFAULT_POSE) if g is None else _single_pose(g, "g", "velocity_field_figure")
     xi_b = np.array(DEFAULT_TWIST) if xi_b is None else _single_twist(xi_b, "velocity_field_figure")
-    plt = _plt()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(6.4, 6.0))
     panel = VelocityFieldPanel(ax, extent=extent, n=n, arrow_seconds=arrow_seconds)
     data = panel.update(g, xi_b)
     cb = fig.colorbar(panel.artists["field"], ax=ax, shrink=0.8, pad=0.02)
     cb.set_label("speed of the body point")
-    ax.set_title("Velocity field of a rigid body: $v(p) = \\omega J(p - c)$", fontsize=10)
+    ax.set_title("Velocity field of a rigid body: $v(p) = \\xi_\\theta J(p - c)$", fontsize=10)
     fig.tight_layout()
     plt.close(fig)
     fig.field = data
@@ -251,7 +246,7 @@ def spatial_velocity_sweep(xi_b=None, frames: int = 16, radii=(2.0, 1.5), dpi: i
     (``(a, b) = radii``). The left panel is a :class:`VelocityFieldPanel`; the right panel plots
     the three components of ``xi_s = Ad_{g_k} xi_b`` along the sweep, with a cursor at the
     current frame: the body velocity never changes, the spatial velocity does (only its
-    rotation rate ``xi_s[2] = xi_b[2]`` stays fixed).
+    turning rate ``xi_s[2] = xi_b[2]`` (``xi_theta``) stays fixed).
 
     Args:
         xi_b: the fixed body velocity (default ``DEFAULT_TWIST``).
@@ -273,12 +268,12 @@ def spatial_velocity_sweep(xi_b=None, frames: int = 16, radii=(2.0, 1.5), dpi: i
     s = np.linspace(0.0, 2.0 * np.pi, frames, endpoint=False)
     poses = SE2.from_xy_theta(a_ * np.cos(s), b_ * np.sin(s), s)
     xi_s = np.einsum("kij,j->ki", poses.adjoint(), xi_b)
-    plt = _plt()
+    plt = pyplot()
     fig, (ax, ax2) = plt.subplots(1, 2, figsize=(8.6, 4.2), dpi=dpi, gridspec_kw={"width_ratios": [1.1, 1]})
     plt.close(fig)
     panel = VelocityFieldPanel(ax, n=11, legend=False)  # a coarser grid keeps the frames small
     ax.set_title(r"$\xi^b$ fixed, pose swept", fontsize=10)
-    names = (r"$\xi^s_1$", r"$\xi^s_2$", r"$\xi^s_3 = \omega$")
+    names = (r"$\xi^s_x$", r"$\xi^s_y$", r"$\xi^s_\theta = \xi^b_\theta$")
     colors = (OKABE_ITO["vermillion"], OKABE_ITO["sky"], OKABE_ITO["black"])
     for i in range(3):
         ax2.plot(np.degrees(s), xi_s[:, i], color=colors[i], lw=1.6, label=names[i])

@@ -11,7 +11,7 @@
 * :func:`series_convergence_figure`: the error of the truncated series (paper eq. (44))
   against the number of terms.
 * :func:`small_omega_figure`: the closed form as printed (eqs. (45)-(46)) against
-  :meth:`geomech.SE2.exp` as ``omega -> 0``, in floating point.
+  :meth:`geomech.se2.SE2.exp` as ``omega -> 0``, in floating point.
 * :func:`series_animation`: a scrubber over the number of series terms.
 
 Every function returns a matplotlib ``Figure`` (or ``FuncAnimation``) with the computed data
@@ -26,7 +26,7 @@ import numpy as np
 from geomech_book.demos import exponential as exponential_demos
 from geomech._validate import as_array
 from geomech.velocities import body_velocity, spatial_velocity
-from geomech_book.plotting import BODY_OUTLINE, OKABE_ITO, draw_frame, draw_pose, new_axes
+from geomech_book.plotting import pyplot, BODY_OUTLINE, OKABE_ITO, draw_frame, draw_pose, new_axes
 from geomech.se2 import SE2
 
 __all__ = [
@@ -46,11 +46,6 @@ DEFAULT_XI = np.array([1.5, 0.3, 1.6])
 ERROR_FLOOR = 1e-17
 
 
-def _plt():
-    import matplotlib.pyplot as plt
-
-    return plt
-
 
 def _xi(xi, where):
     xi = DEFAULT_XI if xi is None else as_array(xi, "xi", (3,), where=where)
@@ -65,7 +60,7 @@ def figure5(xi=None, n: int = 101, view=(25, -100)):
     Panel (a) draws SE(2) in the coordinates ``(x, y, theta)`` (the angle unwrapped, so the
     group appears as a slab of R^3). At the unit ``e`` (the origin) the Lie algebra
     ``se(2) = T_e SE(2)`` is drawn as a translucent plane: the 2-D slice of the 3-D tangent space
-    spanned by ``xi`` and by the curve's initial acceleration ``(-omega v_y, omega v_x, 0)``
+    spanned by ``xi`` and by the curve's initial acceleration ``(-xi_theta xi_y, xi_theta xi_x, 0)``
     (its osculating plane). In it runs the straight line ``t xi``, ``t in [0, 1]`` (dashed);
     ``exp`` maps each of its points ``t xi`` to the point ``exp(t xi)`` of the curve (solid),
     which leaves ``e`` tangent to the line, with velocity ``xi`` (the arrow), and bends away
@@ -73,26 +68,26 @@ def figure5(xi=None, n: int = 101, view=(25, -100)):
     Panel (b) shows what the curve means for a body: the poses ``exp(t xi)`` in the plane.
 
     Args:
-        xi: the twist ``(v_x, v_y, omega)`` (default :data:`DEFAULT_XI`).
+        xi: the twist ``(xi_x, xi_y, xi_theta)`` (default :data:`DEFAULT_XI`).
         n: number of samples of ``t`` in ``[0, 1]``.
         view: ``(elevation, azimuth)`` of panel (a) in degrees.
 
     Returns:
         the ``Figure``, with attributes ``t`` (n,), ``xi`` (3,), ``line`` (n, 3) = ``t xi``,
-        ``curve`` (n, 3) = coordinates of ``exp(t xi)`` with ``theta = omega t``, ``tangent``
+        ``curve`` (n, 3) = coordinates of ``exp(t xi)`` with ``theta = xi_theta t``, ``tangent``
         (3,) = ``xi``, ``plane`` (4, 3) the corners of the drawn plane, ``poses`` (SE2 of the
         bodies drawn in (b)) and ``pose_t`` (their times).
     """
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
     xi = _xi(xi, "figure5")
-    plt = _plt()
+    plt = pyplot()
     t = np.linspace(0.0, 1.0, int(n))
     g = exponential_demos.one_parameter_subgroup(xi, t)
-    curve = np.column_stack([g.translation(), xi[2] * t])  # theta unwrapped: omega t
+    curve = np.column_stack([g.translation(), xi[2] * t])  # theta unwrapped: xi_theta t
     line = t[:, None] * xi
     accel = np.array([-xi[2] * xi[1], xi[2] * xi[0], 0.0])
-    if np.linalg.norm(accel) < 1e-12:  # a straight line (omega = 0 or v = 0): any normal
+    if np.linalg.norm(accel) < 1e-12:  # a straight line (xi_theta = 0 or (xi_x, xi_y) = 0): any normal
         accel = np.cross(xi, [0.0, 0.0, 1.0]) if np.linalg.norm(xi[:2]) > 1e-12 else np.array([1.0, 0.0, 0.0])
     # the plane's second direction: the acceleration made orthogonal to xi, scaled like xi
     a_perp = accel - accel @ xi / (xi @ xi) * xi
@@ -159,7 +154,7 @@ def sampled_velocities_figure(dt: float = 0.1, t_end: float = 4.0, scheme: str =
     The trajectory is :func:`geomech_book.demos.exponential.wavy_trajectory` sampled every ``dt`` on
     ``[0, t_end]``. Panel (a) draws every fifth pose; panels (b) and (c) the body velocity
     ``g^-1 g_dot`` (paper eq. (37)) and the spatial velocity ``g_dot g^-1`` (eq. (36)): lines
-    from the exact rates (:func:`geomech.body_velocity`, :func:`geomech.spatial_velocity`),
+    from the exact rates (:func:`geomech.velocities.body_velocity`, :func:`geomech.velocities.spatial_velocity`),
     markers from the samples alone (:func:`geomech_book.demos.exponential.velocity_from_samples`).
 
     Returns:
@@ -168,7 +163,7 @@ def sampled_velocities_figure(dt: float = 0.1, t_end: float = 4.0, scheme: str =
         (the estimates and their times), ``poses`` (the samples) and ``max_error`` (a dict of
         the largest component error of each estimate).
     """
-    plt = _plt()
+    plt = pyplot()
     n = int(round(t_end / dt)) + 1
     ts = np.arange(n) * dt
     poses, _ = exponential_demos.wavy_trajectory(ts)
@@ -193,7 +188,7 @@ def sampled_velocities_figure(dt: float = 0.1, t_end: float = 4.0, scheme: str =
                   outline=0.6 * BODY_OUTLINE)
     ax.set_xlim(xy[:, 0].min() - 0.6, xy[:, 0].max() + 0.6)
     ax.set_ylim(-2.0, 2.0)
-    names = [r"$v_x$", r"$v_y$", r"$\omega$"]
+    names = [r"$\xi_x$", r"$\xi_y$", r"$\xi_\theta$"]
     colors = [OKABE_ITO["blue"], OKABE_ITO["vermillion"], OKABE_ITO["green"]]
     for ax, exact, est, k, title in (
         (axes[1], body, body_fd, k_b, r"(b) body velocity $\xi^b = g^{-1}\dot g$"),
@@ -250,7 +245,7 @@ def difference_quotient_figure(dts=None, t0: float = 1.0):
     Returns:
         the ``Figure``, with ``fig.dts`` and ``fig.errors`` (see ``difference_quotient_errors``).
     """
-    plt = _plt()
+    plt = pyplot()
     dts = np.logspace(-10, -0.5, 39) if dts is None else as_array(dts, "dts", where="difference_quotient_figure")
     errors = difference_quotient_errors(dts, t0)
     fig, ax = plt.subplots(figsize=(6, 4.2))
@@ -282,7 +277,7 @@ def series_convergence_figure(twists=None, n_max: int = 40):
         the ``Figure``, with ``fig.twists`` (m, 3), ``fig.n`` (n_max,) and ``fig.errors``
         (m, n_max) from :func:`geomech_book.demos.exponential.exp_series_errors`.
     """
-    plt = _plt()
+    plt = pyplot()
     twists = np.outer([0.5, 1.0, 2.0, 4.0], DEFAULT_XI) if twists is None else as_array(
         twists, "twists", (3,), where="series_convergence_figure")
     n = np.arange(1, int(n_max) + 1)
@@ -304,13 +299,15 @@ def series_convergence_figure(twists=None, n_max: int = 40):
 
 
 def small_omega_errors(omegas, v=(1.0, 0.0)) -> dict:
-    """Relative errors of the lateral displacement ``y`` of ``exp((v, omega))``, printed vs library.
+    """Relative errors of the lateral displacement ``y`` of ``exp((v, xi_theta))``, printed vs library.
+
+    ``omegas`` are the turning rates ``xi_theta`` of the twists.
 
     The reference is :func:`geomech_book.demos.exponential.exp_reference` (50 digits).
 
     Returns:
         ``{"printed": ..., "SE2.exp": ..., "reference_y": ...}``, arrays of ``omegas``' shape
-        (the printed formula gives NaN at ``omega = 0``).
+        (the printed formula gives NaN at ``xi_theta = 0``).
     """
     omegas = as_array(omegas, "omegas", where="small_omega_errors")
     xi = np.column_stack([np.full_like(omegas, v[0]), np.full_like(omegas, v[1]), omegas])
@@ -323,18 +320,18 @@ def small_omega_errors(omegas, v=(1.0, 0.0)) -> dict:
 
 
 def small_omega_figure(omegas=None):
-    r"""The printed closed form (45)-(46) against :meth:`geomech.SE2.exp` as ``omega -> 0``.
+    r"""The printed closed form (45)-(46) against :meth:`geomech.se2.SE2.exp` as ``xi_theta -> 0``.
 
-    For ``xi = (1, 0, omega)`` the body moves forward and drifts sideways by
-    ``y = (1 - cos omega)/omega ~ omega/2``. Evaluated as printed, ``1 - cos omega`` cancels:
-    the relative error of ``y`` grows like ``1e-16/omega^2`` and reaches 100 % (``y = 0``) for
-    ``omega < 1e-8``; :meth:`geomech.SE2.exp` stays at rounding level. Errors of exactly 0 are drawn at
+    For ``xi = (1, 0, xi_theta)`` the body moves forward and drifts sideways by
+    ``y = (1 - cos xi_theta)/xi_theta ~ xi_theta/2``. Evaluated as printed, ``1 - cos xi_theta``
+    cancels: the relative error of ``y`` grows like ``1e-16/xi_theta^2`` and reaches 100 % (``y = 0``)
+    for ``xi_theta < 1e-8`` (the turning rates ``omegas``); :meth:`geomech.se2.SE2.exp` stays at rounding level. Errors of exactly 0 are drawn at
     ``ERROR_FLOOR``.
 
     Returns:
         the ``Figure``, with ``fig.omegas`` and ``fig.errors`` (see ``small_omega_errors``).
     """
-    plt = _plt()
+    plt = pyplot()
     omegas = np.logspace(-12, 0, 49) if omegas is None else as_array(omegas, "omegas", where="small_omega_figure")
     errors = small_omega_errors(omegas)
     fig, ax = plt.subplots(figsize=(6, 4.2))
@@ -343,9 +340,9 @@ def small_omega_figure(omegas=None):
     ax.loglog(omegas, np.maximum(errors["SE2.exp"], ERROR_FLOOR), "s-", ms=3.5, lw=1,
               color=OKABE_ITO["blue"], label=r"geomech SE2.exp")
     ax.loglog(omegas, np.minimum(1.1e-16 / omegas**2, 1.0), ":", color="0.4",
-              label=r"$10^{-16}/\omega^2$")
-    ax.set_xlabel(r"$\omega$ (rad)")
-    ax.set_ylabel(r"relative error of $y$ in $\exp((1, 0, \omega))$")
+              label=r"$10^{-16}/\xi_\theta^2$")
+    ax.set_xlabel(r"turning rate $\xi_\theta$ (rad)")
+    ax.set_ylabel(r"relative error of $y$ in $\exp((1, 0, \xi_\theta))$")
     ax.set_ylim(ERROR_FLOOR / 3, 10)
     ax.grid(True, which="both", lw=0.3, alpha=0.5)
     ax.legend(fontsize=8, loc="upper right")
@@ -367,7 +364,7 @@ def series_animation(xi=None, n_max: int = 12, interval: int = 500):
     """
     from matplotlib import animation
 
-    plt = _plt()
+    plt = pyplot()
     xi = _xi(xi, "series_animation")
     exact = SE2.exp(xi)
     sums = [exponential_demos.exp_series(xi, n) for n in range(1, int(n_max) + 1)]

@@ -22,6 +22,7 @@ from geomech.velocities import body_velocity, spatial_velocity
 from geomech.velocities import transport
 from geomech_book.demos.lifted import velocities_before_after
 from geomech_book.plotting import (
+    pyplot,
     BODY_OUTLINE,
     OKABE_ITO,
     draw_body,
@@ -66,11 +67,6 @@ _HEAD_LENGTH = 0.16
 _HEAD_HALF_WIDTH = 0.07
 _ARC_HEAD_LENGTH = 0.13
 
-
-def _plt():
-    import matplotlib.pyplot as plt
-
-    return plt
 
 
 def _pose(value, name: str, where: str) -> SE2:
@@ -221,7 +217,7 @@ def lifted_velocities_figure(g: SE2 | None = None, g_dot=None, h: SE2 | None = N
     pts = grid(extent, n)
     field = velocity_field(g, body_velocity(g, g_dot), pts)
     data = {"g": g, "g_dot": g_dot, "h": h, "grid": pts, "field": field, "centre": _centre(g, g_dot)}
-    plt = _plt()
+    plt = pyplot()
     fig, axes = plt.subplots(1, 2, figsize=(10.5, 5.4))
     titles = {
         "left": r"(a) left: $hg$, velocity $T_gL_h\,\dot g$",
@@ -291,7 +287,7 @@ def equivalent_velocities_figure(g: SE2 | None = None, g_dot=None, limits=(-1.5,
     data = {"g": g, "g_dot": g_dot, "xi_b": body_velocity(g, g_dot),
             "xi_s": spatial_velocity(g, g_dot), "left": left, "right": right,
             "left_dot": left_dot, "right_dot": right_dot}
-    plt = _plt()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(5.8, 5.8))
     new_axes(ax, limits=limits, title=r"Two ways to bring $(g, \dot g)$ to the origin")
     ax.title.set_fontsize(11)
@@ -352,7 +348,7 @@ def beta_sweep_animation(g: SE2 | None = None, g_dot=None, u: float = DEFAULT_H[
     for side in ("left", "right"):
         poses, vel = transport(g, g_dot, hs, side)
         sweep[side] = {"poses": poses, "velocities": vel}
-    plt = _plt()
+    plt = pyplot()
     fig, axes = plt.subplots(1, 2, figsize=(9.0, 4.6), dpi=dpi)
     plt.close(fig)
     every = np.concatenate([sweep[s]["poses"].translation() for s in ("left", "right")])

@@ -10,27 +10,38 @@ from __future__ import annotations
 import numpy as np
 
 from geomech import manifolds
-from geomech_book.plotting import OKABE_ITO
+from geomech_book.demos import manifolds as manifold_demos
+from geomech_book.plotting import pyplot, OKABE_ITO
 from geomech_book.plotting3d import (
     add_3d_axes,
     sphere_mesh,
     split_visible,
     style_3d,
     tint,
+    torus_mesh,
     view_direction,
 )
-from geomech_book.explorers.manifolds import MAJOR, MINOR, draw_torus, style_torus_axes
 
-__all__ = ["figure1", "figure2", "figure3", "tangent_bundle_circle"]
+__all__ = ["MAJOR", "MINOR", "ELEV", "AZIM", "style_torus_axes", "draw_torus", "figure1", "figure2", "figure3", "tangent_bundle_circle"]
 
 BLUE, ORANGE, GREEN = OKABE_ITO["blue"], OKABE_ITO["orange"], OKABE_ITO["green"]
 VERM, SKY, PURPLE = OKABE_ITO["vermillion"], OKABE_ITO["sky"], OKABE_ITO["purple"]
 
+#: Radii of the torus drawn by the explorers and the chapter's figures.
+MAJOR, MINOR = 2.0, 0.8
+#: The fixed view of the 3-D torus panels (degrees).
+ELEV, AZIM = 38.0, -60.0
 
-def _plt():
-    import matplotlib.pyplot as plt
 
-    return plt
+def style_torus_axes(ax, major: float = MAJOR, minor: float = MINOR, title: str | None = None):
+    """Equal aspect, fixed limits and the fixed view ``ELEV``, ``AZIM`` for a 3-D axes showing the torus."""
+    style_3d(ax, major + minor, elev=ELEV, azim=AZIM, zoom=1.45, title=title)
+
+
+def draw_torus(ax, major: float = MAJOR, minor: float = MINOR, color=OKABE_ITO["sky"]):
+    """The torus as an opaque, lightly tinted, shaded surface (drawn first: ``zorder`` 0)."""
+    X, Y, Z = torus_mesh(36, 18, major, minor)
+    return ax.plot_surface(X, Y, Z, color=tint(color, 0.6), linewidth=0, antialiased=False, shade=True, zorder=0)
 
 
 def _sphere_grid(n_lat=(-60, -30, 0, 30, 60), n_lon=8, m=121):
@@ -101,7 +112,7 @@ def figure1(point=(0.55, -0.25, 0.30), z_cut: float = 0.5):
     rad = float(np.sqrt((1 + z_cut) / (1 - z_cut)))
     lat_cut = float(np.degrees(np.arcsin(z_cut)))
 
-    plt = _plt()
+    plt = pyplot()
     fig = plt.figure(figsize=(11, 4.5))
     gs = fig.add_gridspec(1, 3, width_ratios=[1, 1.15, 1], left=0.07, right=0.93, top=0.88, bottom=0.2, wspace=0.3)
     ax_n = fig.add_subplot(gs[0])
@@ -196,7 +207,7 @@ def figure2(s: float = 0.9, theta: float = 2 * np.pi / 3, link_length: float = 1
         raise ValueError(f"figure2: argument 's' must lie in [-1.8, 1.8] (the drawn rail), got {s!r}")
     if link_length <= 0:
         raise ValueError(f"figure2: argument 'link_length' must be positive, got {link_length!r}")
-    plt = _plt()
+    plt = pyplot()
     fig, axes = plt.subplots(2, 2, figsize=(9, 6.4), gridspec_kw={"height_ratios": [1.1, 1]})
     (ax_pm, ax_rm), (ax_ps, ax_rs) = axes
 
@@ -248,7 +259,7 @@ def figure2(s: float = 0.9, theta: float = 2 * np.pi / 3, link_length: float = 1
 
     t = np.linspace(0, 2 * np.pi, 200)
     ax_rs.plot(np.cos(t), np.sin(t), color="black", lw=1.2)
-    q = manifolds.circle_point(theta)
+    q = manifold_demos.circle_point(theta)
     (s1_marker,) = ax_rs.plot([q[0]], [q[1]], "o", color=VERM, ms=9, zorder=4)
     ax_rs.plot([0, q[0]], [0, q[1]], color="0.6", lw=0.8, ls=":")
     ax_rs.text(1.18 * q[0], 1.18 * q[1], "$\\theta$", color=VERM, ha="center", va="center")
@@ -275,8 +286,8 @@ def figure3(cylinder=(0.6, 0.9), torus=(0.6, 1.2), sphere_latlon=(0.45, -0.5)):
     configuration marked:
 
     * ``R^1 x S^1``: a slider (prismatic joint, ``s``) carrying a revolute joint (``theta``);
-      the cylinder :func:`~geomech.manifolds.cylinder_point`;
-    * ``T^2``: the two-link arm (:class:`~geomech.manifolds.TwoLinkArm`); the torus
+      the cylinder :func:`~geomech_book.demos.manifolds.cylinder_point`;
+    * ``T^2``: the two-link arm (:class:`~geomech_book.demos.manifolds.TwoLinkArm`); the torus
       :func:`~geomech.manifolds.torus_point`;
     * ``S^2``: a rod on a ball joint (a spherical pendulum) pointing along ``u``; the sphere.
 
@@ -305,7 +316,7 @@ def figure3(cylinder=(0.6, 0.9), torus=(0.6, 1.2), sphere_latlon=(0.45, -0.5)):
         raise ValueError(f"figure3: the slider position cylinder[0] must lie in [-1, 1], got {cq[0]:g}")
     u = manifolds.SphericalChart().point(sq)
 
-    plt = _plt()
+    plt = pyplot()
     fig = plt.figure(figsize=(11, 7.6))
     # --- (a) slider + revolute joint
     ax = fig.add_subplot(2, 3, 1)
@@ -333,28 +344,28 @@ def figure3(cylinder=(0.6, 0.9), torus=(0.6, 1.2), sphere_latlon=(0.45, -0.5)):
     cyl_view = (22.0, 15.0)
     ax = add_3d_axes(fig, 2, 3, 4)
     S_, T_ = np.meshgrid(np.linspace(-1.2, 1.2, 7), np.linspace(-np.pi, np.pi, 49))
-    P = manifolds.cylinder_point(np.stack([S_, T_], -1))
+    P = manifold_demos.cylinder_point(np.stack([S_, T_], -1))
     ax.plot_surface(P[..., 0], P[..., 1], P[..., 2], color=tint(SKY, 0.6), linewidth=0, antialiased=False,
                     shade=False, zorder=0)
     ang = np.linspace(-np.pi, np.pi, 145)
     ring_normals = np.stack([np.cos(ang), np.sin(ang), np.zeros_like(ang)], -1)
     for height, col, lw in ((s, BLUE, 1.8), (-1.2, "0.35", 0.8), (1.2, "0.35", 0.8)):
-        ring = manifolds.cylinder_point(np.stack([np.full_like(ang, height), ang], -1))
+        ring = manifold_demos.cylinder_point(np.stack([np.full_like(ang, height), ang], -1))
         front, back, _ = split_visible(ring, ring_normals, *cyl_view)
         if height == 1.2:  # the top rim is seen from above: all of it is visible
             front, back = ring, np.full_like(ring, np.nan)
         ax.plot(*front.T, color=col, lw=lw, zorder=3)
         ax.plot(*back.T, color=col, lw=0.7, ls="--", zorder=2)
-    gen = manifolds.cylinder_point(np.stack([np.linspace(-1.2, 1.2, 2), np.full(2, th)], -1))
+    gen = manifold_demos.cylinder_point(np.stack([np.linspace(-1.2, 1.2, 2), np.full(2, th)], -1))
     gen_visible = bool(np.array([np.cos(th), np.sin(th), 0.0]) @ view_direction(*cyl_view) > 0)
     ax.plot(*gen.T, color=ORANGE, lw=1.8 if gen_visible else 0.8, ls="-" if gen_visible else "--", zorder=3)
-    pc = manifolds.cylinder_point(cq)
+    pc = manifold_demos.cylinder_point(cq)
     ax.plot([pc[0]], [pc[1]], [pc[2]], "o", color=VERM if gen_visible else "white", mec="black", ms=8, zorder=5)
     style_3d(ax, 1.2, elev=cyl_view[0], azim=cyl_view[1], zoom=1.3,
              title="$\\mathbb{R}^1 \\times \\mathbb{S}^1$: a cylinder (height $s$, angle $\\theta$)")
 
     # --- (b) two-link arm and the torus
-    arm = manifolds.TwoLinkArm(1.0, 0.7)
+    arm = manifold_demos.TwoLinkArm(1.0, 0.7)
     j = arm.joint_positions(tq)
     ax = fig.add_subplot(2, 3, 2)
     ax.plot(j[0:2, 0], j[0:2, 1], color=BLUE, lw=5, solid_capstyle="round", label="link 1 ($\\theta_1$)")
@@ -386,7 +397,7 @@ def figure3(cylinder=(0.6, 0.9), torus=(0.6, 1.2), sphere_latlon=(0.45, -0.5)):
     # --- (b) spherical pendulum and the sphere
     ax = add_3d_axes(fig, 2, 3, 3)
     rod = 1.0
-    tip3 = manifolds.spherical_pendulum_tip(u, rod)
+    tip3 = manifold_demos.spherical_pendulum_tip(u, rod)
     lats, lons = _sphere_grid(m=61)
     for c in lats + lons:
         ax.plot(*(rod * c).T, color="0.85", lw=0.4, zorder=0)
@@ -430,17 +441,17 @@ def tangent_bundle_circle(n_fibres: int = 12, vector=(2 * np.pi / 3, 0.8)):
     W = as_array(vector, "vector", (2,), where="tangent_bundle_circle")
     theta0, v0 = W
     angles = np.linspace(0, 2 * np.pi, n_fibres, endpoint=False)
-    plt = _plt()
+    plt = pyplot()
     fig = plt.figure(figsize=(10, 4.6))
     ax = fig.add_subplot(1, 2, 1)
     t = np.linspace(0, 2 * np.pi, 200)
     ax.plot(np.cos(t), np.sin(t), color="black", lw=1.3)
     for a in angles:
-        p = manifolds.circle_point(a)
+        p = manifold_demos.circle_point(a)
         d = np.array([-np.sin(a), np.cos(a)])
         seg = np.stack([p - 1.1 * d, p + 1.1 * d])
         ax.plot(seg[:, 0], seg[:, 1], color="0.6", lw=0.7)
-    p0 = manifolds.circle_point(theta0)
+    p0 = manifold_demos.circle_point(theta0)
     e_theta = np.array([-np.sin(theta0), np.cos(theta0)])  # d/dtheta drawn in R^2
     amb = v0 * e_theta
     ax.plot(*(np.stack([p0 - 1.1 * e_theta, p0 + 1.1 * e_theta])).T, color=BLUE, lw=1.5)
@@ -456,7 +467,7 @@ def tangent_bundle_circle(n_fibres: int = 12, vector=(2 * np.pi / 3, 0.8)):
 
     ax = add_3d_axes(fig, 1, 2, 2)
     for a in angles:
-        p = manifolds.circle_point(a)
+        p = manifold_demos.circle_point(a)
         ax.plot([p[0], p[0]], [p[1], p[1]], [-1.5, 1.5], color="0.6", lw=0.7)
     for h in (-1.5, 1.5):
         ax.plot(np.cos(t), np.sin(t), h + 0 * t, color="0.75", lw=0.7, ls="--")

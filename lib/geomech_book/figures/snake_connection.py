@@ -17,11 +17,12 @@ from __future__ import annotations
 
 import numpy as np
 
+from geomech._validate import require_instance
 from geomech_book.demos import snake_geometry
 from geomech.locomotion.gaits import paper_gait
-from geomech_book.plotting import OKABE_ITO, new_axes
+from geomech_book.plotting import pyplot, OKABE_ITO, new_axes
 from geomech.locomotion.snake import KinematicSnake
-from geomech_book.figures.snake_frames import SnakeArtist, _check_snake
+from geomech_book.figures.snake_frames import SnakeArtist
 
 __all__ = ["axle_figure", "determinant_map", "crossing_figure", "REGULAR_SHAPE", "SINGULAR_SHAPE"]
 
@@ -32,14 +33,9 @@ SINGULAR_SHAPE = (0.75, 0.75)
 _MARK = OKABE_ITO["black"]
 
 
-def _plt():
-    import matplotlib.pyplot as plt
-
-    return plt
-
 
 def _paper_D(snake: KinematicSnake, alpha):
-    """The paper's D of eq. (120): det(omega_xi) divided by L/2 (the snake's mean half-length)."""
+    """The paper's D of eq. (120): det(P_xi) divided by L/2 (the snake's mean half-length)."""
     return snake.constraint_determinant(alpha) / (0.5 * float(np.mean(snake.link_lengths)))
 
 
@@ -67,8 +63,8 @@ def axle_figure(snake: KinematicSnake | None = None, regular=REGULAR_SHAPE, sing
         velocity), ``centre_of_rotation`` and ``wheel_velocities``.
     """
     where = "axle_figure"
-    snake = _check_snake(snake, where)
-    plt = _plt()
+    snake = KinematicSnake.paper() if snake is None else require_instance(snake, KinematicSnake, "snake", where=where)
+    plt = pyplot()
     fig, axes = plt.subplots(1, 2, figsize=(10.5, 5.4))
     data = {}
     for ax, key, alpha in ((axes[0], "regular", regular), (axes[1], "singular", singular)):
@@ -93,7 +89,7 @@ def axle_figure(snake: KinematicSnake | None = None, regular=REGULAR_SHAPE, sing
             ax.plot(centre[0] + radius * np.cos(phi), centre[1] + radius * np.sin(phi), color="0.55", lw=0.9,
                     ls="--", zorder=0.8, label="circle through the joints and tips")
             xi = snake_geometry.frozen_shape_motion(snake, a)
-            cor = snake_geometry.instantaneous_centre(xi)
+            cor = snake_geometry.frozen_shape_centre(snake, a)
             wv = snake_geometry.wheel_velocities(snake, a, xi, np.zeros(snake.n_joints))
             ax.quiver(wv["points"][:, 0], wv["points"][:, 1], velocity_scale * wv["world"][:, 0],
                       velocity_scale * wv["world"][:, 1], angles="xy", scale_units="xy", scale=1,
@@ -122,7 +118,7 @@ def axle_figure(snake: KinematicSnake | None = None, regular=REGULAR_SHAPE, sing
 def determinant_map(snake: KinematicSnake | None = None, n: int = 201, extent: float = 2.8, phase: str = "25deg"):
     r"""``D(alpha)`` and ``log10 |A(alpha)|`` over shape space, with the singular set and the gait.
 
-    Left: the paper's ``D`` of eq. (120) (``det(omega_xi)`` divided by ``L/2``) on a diverging
+    Left: the paper's ``D`` of eq. (120) (``det(P_xi)`` divided by ``L/2``) on a diverging
     map centred at 0; its zero set (black dashed) is the diagonal ``alpha_1 = alpha_2``.
     Right: the Frobenius norm of the local connection ``A(alpha)`` (paper eq. (119)), on a
     log scale; it blows up on the diagonal. Both panels show the paper's gait (121) (the
@@ -140,7 +136,7 @@ def determinant_map(snake: KinematicSnake | None = None, n: int = 201, extent: f
         (``(T, 2)``) and ``fig.crossings`` (times ``(k,)`` and shapes ``(k, 2)``).
     """
     where = "determinant_map"
-    snake = _check_snake(snake, where)
+    snake = KinematicSnake.paper() if snake is None else require_instance(snake, KinematicSnake, "snake", where=where)
     if snake.n_joints != 2:
         raise ValueError(f"{where}: argument 'snake' must have two joints (a map over a plane), got {snake.n_joints}")
     if not isinstance(n, (int, np.integer)) or isinstance(n, bool) or n < 11:
@@ -161,7 +157,7 @@ def determinant_map(snake: KinematicSnake | None = None, n: int = 201, extent: f
     crossings = np.asarray(traj.singular_crossings)
     c_alpha = gait.alpha(crossings) if crossings.size else np.zeros((0, 2))
 
-    plt = _plt()
+    plt = pyplot()
     fig, axes = plt.subplots(1, 2, figsize=(11.0, 4.9))
     deg = np.degrees
     ext = [deg(-extent), deg(extent), deg(-extent), deg(extent)]
@@ -213,7 +209,7 @@ def crossing_figure(snake: KinematicSnake | None = None, phase: str = "25deg", s
         crossings).
     """
     where = "crossing_figure"
-    snake = _check_snake(snake, where)
+    snake = KinematicSnake.paper() if snake is None else require_instance(snake, KinematicSnake, "snake", where=where)
     gait = paper_gait(phase)
     traj = snake.simulate(gait, periods=1, steps_per_period=steps_per_period)
     t = traj.t
@@ -222,7 +218,7 @@ def crossing_figure(snake: KinematicSnake | None = None, phase: str = "25deg", s
     N = np.einsum("...ij,...j->...i", num, traj.alpha_dot) / (0.5 * float(np.mean(snake.link_lengths)))
     crossings = np.asarray(traj.singular_crossings)
     rate_sums = gait.alpha_dot(crossings).sum(axis=-1) if crossings.size else np.zeros(0)
-    plt = _plt()
+    plt = pyplot()
     fig, axes = plt.subplots(2, 1, figsize=(8.5, 5.6), sharex=True)
     axes[0].plot(t, D, color="black", lw=1.8, label=r"$D(\alpha(t))$")
     axes[0].plot(t, N[:, 0], color=OKABE_ITO["blue"], lw=1.5, ls="--", label=r"$(N\dot\alpha)_x$")

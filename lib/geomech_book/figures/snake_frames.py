@@ -10,12 +10,13 @@ from __future__ import annotations
 
 import numpy as np
 
+from geomech._validate import as_array, require_instance
 from geomech_book.demos import snake_geometry
-from geomech_book.plotting import OKABE_ITO, arc, arrow, draw_frame, new_axes
+from geomech_book.plotting import pyplot, OKABE_ITO, arc, arrow, draw_frame, new_axes
 from geomech.se2 import SE2
 from geomech.locomotion.snake import KinematicSnake
 
-__all__ = ["LINK_COLORS", "SnakeArtist", "snake_figure", "figure6", "figure7", "fibre_figure"]
+__all__ = ["LINK_COLORS", "link_segments", "SnakeArtist", "snake_figure", "figure6", "figure7", "fibre_figure", "wheel_push_figure"]
 
 #: Colour of link ``i`` (1-based: ``LINK_COLORS[(i - 1) % 6]``); the paper's Figure 13 draws
 #: the middle link red, and so does this cycle for three links.
@@ -27,11 +28,6 @@ _WHEEL_COLOR = "0.2"
 FIGURE_ALPHA = (0.6, -0.5)
 FIGURE_POSE = (1.2, 0.9, 0.35)
 
-
-def _plt():
-    import matplotlib.pyplot as plt
-
-    return plt
 
 
 def _as_pose(g_body, where: str) -> SE2:
@@ -47,12 +43,28 @@ def _as_pose(g_body, where: str) -> SE2:
     return SE2.from_xy_theta(xyt)
 
 
-def _check_snake(snake, where: str) -> KinematicSnake:
-    if snake is None:
-        return KinematicSnake.paper()
-    if not isinstance(snake, KinematicSnake):
-        raise TypeError(f"{where}: argument 'snake' must be a KinematicSnake, got {type(snake).__name__}")
-    return snake
+def link_segments(snake: KinematicSnake, alpha, g_body: SE2 | None = None) -> np.ndarray:
+    """The links of the snake as segments from the rear end ``f_i`` to the front end ``h_i``.
+
+    Args:
+        snake: the snake.
+        alpha: one shape ``(N - 1,)``.
+        g_body: the body link's pose (identity by default).
+
+    Returns:
+        shape ``(N, 2, 2)``: ``[i - 1] = [f_i, h_i]`` in world coordinates.
+
+    Example:
+        >>> link_segments(KinematicSnake.paper(), [0.0, 0.0])[0].tolist()   # link 1, in front
+        [[0.5, 0.0], [1.5, 0.0]]
+    """
+    where = "link_segments"
+    require_instance(snake, KinematicSnake, "snake", where=where)
+    a = as_array(alpha, "alpha", where=where)
+    if a.shape != (snake.n_joints,):
+        raise ValueError(f"{where}: argument 'alpha' must have shape ({snake.n_joints},), got {a.shape}")
+    fr = snake.frames(a, g_body)
+    return np.array([[fr[f"f{i}"].translation(), fr[f"h{i}"].translation()] for i in range(1, snake.n_links + 1)])
 
 
 class SnakeArtist:
@@ -74,13 +86,20 @@ class SnakeArtist:
         frame_length: length of the drawn frame axes (default ``0.32 * mean(L)``).
         axle_extent: half-length of the drawn axle lines (default ``4 * sum(L)``; the axes
             clip them).
+        lw, link_alpha: width (points) and opacity of the link bars; ``lw=3.5, link_alpha=1``
+            draws the solid snake of the motion figures.
+        color: one colour for every link (e.g. grey for the snake at an earlier time);
+            None for :data:`LINK_COLORS`.
+        zorder: drawing order of the link bars (wheels and joints just above them).
 
     Attributes:
         links, wheels, axles: lists of artists, front to rear (axles and wheels for the
-            wheeled links only, in :attr:`~geomech.locomotion.snake.KinematicSnake.wheels` order).
+            wheeled links only, in :attr:`~geomech.locomotion.snake.KinematicSnake.wheels` order);
+            joints: one ``Line2D`` of the joint markers.
         frames: ``name -> {"x_axis", "y_axis", "origin", "label"}``.
         data: what :meth:`update` drew last (``"alpha"``, ``"g_body"``, ``"frames"``,
-            ``"axle_points"``, ``"axle_directions"``).
+            ``"links"`` (``(N, 2, 2)``: rear end ``f_i`` to front end ``h_i``), ``"joints"``
+            (``(N - 1, 2)``), ``"axle_points"``, ``"axle_directions"``).
 
     Example:
         >>> import matplotlib; matplotlib.use("Agg")
@@ -94,9 +113,10 @@ class SnakeArtist:
     """
 
     def __init__(self, ax, snake: KinematicSnake, *, frames=("h", "g", "f"), axles: bool = True,
-                 labels: bool = True, frame_length: float | None = None, axle_extent: float | None = None):
+                 labels: bool = True, frame_length: float | None = None, axle_extent: float | None = None,
+                 lw: float = 9.0, link_alpha: float = 0.35, color=None, zorder: float = 1.0):
         where = "SnakeArtist"
-        self.snake = _check_snake(snake, where)
+        self.snake = require_instance(snake, KinematicSnake, "snake", where=where)
         frames = tuple(frames)
         bad = [k for k in frames if k not in ("h", "g", "f")]
         if bad:
@@ -108,28 +128,30 @@ class SnakeArtist:
         scale = float(np.mean(L))
         self.frame_length = 0.32 * scale if frame_length is None else float(frame_length)
         self.axle_extent = 4.0 * float(np.sum(L)) if axle_extent is None else float(axle_extent)
+        # the wheel: a dark bar along the link, as wide as the link bar (lw points ~ 0.011 lw L)
+        half_width = float(np.clip(0.011 * lw, 0.03, 0.05))
         self._wheel_outline = [
-            np.array([[-0.16, -0.05], [0.16, -0.05], [0.16, 0.05], [-0.16, 0.05]]) * scale
+            np.array([[-0.16, -half_width], [0.16, -half_width], [0.16, half_width], [-0.16, half_width]]) * scale
             for _ in self.snake.wheels
         ]
         n = self.snake.n_links
         self.links = []
         for i in range(1, n + 1):
-            (line,) = ax.plot([], [], color=LINK_COLORS[(i - 1) % 6], lw=9, alpha=0.35,
-                              solid_capstyle="round", zorder=1)
+            (line,) = ax.plot([], [], color=LINK_COLORS[(i - 1) % 6] if color is None else color, lw=lw,
+                              alpha=link_alpha, solid_capstyle="round", zorder=zorder)
             self.links.append(line)
         self.axles = []
         if axles:
             for w in self.snake.wheels:
-                (line,) = ax.plot([], [], color=LINK_COLORS[(w - 1) % 6], lw=1.1, ls=":", zorder=1.5)
+                (line,) = ax.plot([], [], color=LINK_COLORS[(w - 1) % 6], lw=1.1, ls=":", zorder=zorder + 0.3)
                 self.axles.append(line)
         self.wheels = []
         for k, _ in enumerate(self.snake.wheels):
             patch = Polygon(self._wheel_outline[k], closed=True, facecolor=_WHEEL_COLOR,
-                            edgecolor=_WHEEL_COLOR, zorder=2.5)
+                            edgecolor=_WHEEL_COLOR, zorder=zorder + 0.5)
             ax.add_patch(patch)
             self.wheels.append(patch)
-        (self.joints,) = ax.plot([], [], "o", color="0.15", ms=4.5, zorder=2.6)
+        (self.joints,) = ax.plot([], [], "o", color="0.15", ms=4.5, zorder=zorder + 0.6)
         self.frames = {}
         self._label_offsets = {}
         for i in range(1, n + 1):
@@ -149,6 +171,12 @@ class SnakeArtist:
                 self._label_offsets[name] = np.array(off) * scale
         self.data = {}
 
+    def set_visible(self, visible: bool) -> None:
+        """Show or hide every artist of the snake."""
+        frame_artists = [a for art in self.frames.values() for a in art.values() if a is not None]
+        for artist in [*self.links, *self.axles, *self.wheels, self.joints, *frame_artists]:
+            artist.set_visible(visible)
+
     def update(self, alpha, g_body: SE2 | None = None) -> dict:
         """Redraw the snake at shape ``alpha`` with body pose ``g_body`` (identity by default).
 
@@ -163,9 +191,9 @@ class SnakeArtist:
             )
         fr = self.snake.frames(a, g)
         n = self.snake.n_links
-        for i in range(1, n + 1):
-            f, h = fr[f"f{i}"].translation(), fr[f"h{i}"].translation()
-            self.links[i - 1].set_data([f[0], h[0]], [f[1], h[1]])
+        links = link_segments(self.snake, a, g)
+        for line, (f, h) in zip(self.links, links):
+            line.set_data([f[0], h[0]], [f[1], h[1]])
         points, dirs = snake_geometry.axle_lines(self.snake, a, g)
         for k, line in enumerate(self.axles):
             p, d = points[k], dirs[k]
@@ -186,8 +214,8 @@ class SnakeArtist:
             art["origin"].set_data([o[0]], [o[1]])
             if art["label"] is not None:
                 art["label"].set_position(tuple(pose @ self._label_offsets[name]))
-        self.data = {"alpha": a.copy(), "g_body": g, "frames": fr, "axle_points": points,
-                     "axle_directions": dirs}
+        self.data = {"alpha": a.copy(), "g_body": g, "frames": fr, "links": links, "joints": joints,
+                     "axle_points": points, "axle_directions": dirs}
         return self.data
 
 
@@ -233,11 +261,11 @@ def snake_figure(snake: KinematicSnake | None = None, alpha=None, g_body=None, *
         and ``fig.axle_points``, ``fig.axle_directions`` hold what was drawn.
     """
     where = "snake_figure"
-    snake = _check_snake(snake, where)
+    snake = KinematicSnake.paper() if snake is None else require_instance(snake, KinematicSnake, "snake", where=where)
     if alpha is None:
         alpha = 0.45 * (-1.0) ** np.arange(snake.n_joints)
     g = _as_pose(g_body, where)
-    plt = _plt()
+    plt = pyplot()
     lim = _limits(snake.frames(alpha, g), pad=0.45 * float(np.mean(snake.link_lengths)))
     fig, ax = plt.subplots(figsize=_figsize(lim) if figsize is None else figsize)
     art = SnakeArtist(ax, snake, frames=frames, axles=axles)
@@ -287,7 +315,7 @@ def figure6(alpha=FIGURE_ALPHA, g_body=FIGURE_POSE, L: float = 1.0):
     """
     snake = KinematicSnake.paper(L)
     g = _as_pose(g_body, "figure6")
-    plt = _plt()
+    plt = pyplot()
     lim = _limits({**snake.frames(alpha, g), "O": SE2.identity()}, pad=0.55 * L)
     fig, ax = plt.subplots(figsize=_figsize(lim, 7.5))
     art = SnakeArtist(ax, snake, frames=("g",), labels=False)
@@ -368,7 +396,7 @@ def fibre_figure(alpha=FIGURE_ALPHA, poses=((-1.6, -0.6, -0.4), (0.4, 0.9, 0.9),
         ``fig.section`` (one per shape), from :meth:`~geomech.locomotion.snake.KinematicSnake.frames`.
     """
     snake = KinematicSnake.paper(L)
-    plt = _plt()
+    plt = pyplot()
     fig, axes = plt.subplots(1, 2, figsize=(11.0, 4.6))
     fibre, section = [], []
     for xyt in poses:
@@ -393,5 +421,88 @@ def fibre_figure(alpha=FIGURE_ALPHA, poses=((-1.6, -0.6, -0.4), (0.4, 0.9, 0.9),
     fig.fibre = fibre
     fig.section = section
     fig.poses = [_as_pose(p, "fibre_figure") for p in poses]
+    plt.close(fig)
+    return fig
+
+
+#: Shape and joint rates of :func:`wheel_push_figure`: an S-bend whose joints turn together,
+#: which drives the paper's snake forward (body velocity about ``(0.96, 0, 0.04)``).
+PUSH_ALPHA = (0.6, -0.5)
+PUSH_ALPHA_DOT = (1.0, 1.0)
+
+
+def _wheel_panel(ax, snake, alpha, velocities, along, across, scale, color, title):
+    """One panel of :func:`wheel_push_figure`: the snake, each wheel's allowed and forbidden
+    direction, and the wheel-centre velocities as arrows (returns the drawn vectors, unscaled)."""
+    SnakeArtist(ax, snake, frames=(), axles=False, labels=False).update(alpha)
+    pts, half = velocities["points"], 0.42 * float(np.mean(snake.link_lengths))
+    for p, t, n in zip(pts, along, across):
+        ax.plot(*np.transpose([p - half * t, p + half * t]), color="0.1", lw=1.2, zorder=2.8)
+        ax.plot(*np.transpose([p - half * n, p + half * n]), color="0.45", lw=1.0, ls=(0, (2, 2)), zorder=2.8)
+        ax.plot(*(p + half * n), "x", color="0.45", ms=6, zorder=2.8)
+    world = velocities["world"]
+    quiver = ax.quiver(pts[:, 0], pts[:, 1], scale * world[:, 0], scale * world[:, 1], angles="xy",
+                       scale_units="xy", scale=1, color=color, width=0.007, zorder=6)
+    lo, hi = pts.min(axis=0) - 1.3, pts.max(axis=0) + 1.3
+    new_axes(ax, limits=(lo[0], hi[0], lo[1], hi[1]), title=title)
+    ax.title.set_fontsize(10)
+    return np.column_stack([quiver.U, quiver.V]) / scale
+
+
+def wheel_push_figure(snake: KinematicSnake | None = None, alpha=PUSH_ALPHA, alpha_dot=PUSH_ALPHA_DOT,
+                      scale: float = 0.8, figsize=(10.0, 4.4)):
+    r"""Why bending plus passive wheels drives the snake: the wheel velocities of one shape change.
+
+    Each wheel sits at a link centre ``g_i`` and may roll along its link (dark line) but not
+    slide across it (grey dashed line, crossed): the constraint ``(xi_i)_y = 0`` of paper eq.
+    (118). Left: the joints bend at ``alpha_dot`` with the body link held still
+    (``xi = 0``); the outer wheels would then slide sideways (their velocity has a lateral
+    part), which the wheels forbid. Right: the wheels' side forces move the body with the
+    one body velocity ``xi = A(alpha) alpha_dot`` (paper eq. (119)) that cancels every lateral
+    part: each wheel velocity now lies along its link, and the outer links push the body link
+    along its own axis. Wheel velocities are
+    :func:`geomech_book.demos.snake_geometry.wheel_velocities` (``R_i ((xi_i)_x, (xi_i)_y)``,
+    with ``xi_i = J_i [xi; alpha_dot]``, paper eqs. (108)-(117)).
+
+    Args:
+        snake: the snake (the paper's by default); it needs a local connection (three wheels).
+        alpha: the shape ``(N - 1,)`` (regular: off the singular set).
+        alpha_dot: the joint rates ``(N - 1,)``.
+        scale: drawn arrow length per unit speed.
+        figsize: the figure size in inches.
+
+    Returns:
+        a ``Figure`` (closed in pyplot) with ``fig.data``: ``"alpha"``, ``"alpha_dot"``,
+        ``"xi"`` (the body velocity), ``"held"`` and ``"moving"`` (the
+        :func:`~geomech_book.demos.snake_geometry.wheel_velocities` dicts of the two panels),
+        ``"along"`` and ``"across"`` (unit link ``x`` and ``y`` axes at the wheels, world,
+        ``(W, 2)``) and ``"drawn"`` (``{"held", "moving"}``: the drawn arrows, unscaled).
+    """
+    where = "wheel_push_figure"
+    snake = KinematicSnake.paper() if snake is None else require_instance(snake, KinematicSnake, "snake", where=where)
+    a = as_array(alpha, "alpha", (snake.n_joints,), where=where)
+    a_dot = as_array(alpha_dot, "alpha_dot", (snake.n_joints,), where=where)
+    if a.ndim != 1 or a_dot.ndim != 1:
+        raise ValueError(f"{where}: arguments 'alpha' and 'alpha_dot' must each be one vector of shape ({snake.n_joints},)")
+    xi = snake.body_velocity(a, a_dot)
+    held = snake_geometry.wheel_velocities(snake, a, np.zeros(3), a_dot)
+    moving = snake_geometry.wheel_velocities(snake, a, xi, a_dot)
+    rotations = snake.link_poses(a).as_matrix()[[w - 1 for w in snake.wheels], :2, :2]
+    along, across = rotations[:, :, 0], rotations[:, :, 1]
+    plt = pyplot()
+    fig, axes = plt.subplots(1, 2, figsize=figsize)
+    drawn = {
+        "held": _wheel_panel(axes[0], snake, a, held, along, across, scale, "0.3",
+                             "bending with the body held still:\nthe outer wheels would slide sideways (forbidden)"),
+        "moving": _wheel_panel(axes[1], snake, a, moving, along, across, scale, OKABE_ITO["vermillion"],
+                               "the side forces move the body with "
+                               rf"$\xi = ({xi[0]:.2f}, {xi[1]:.2f}, {xi[2]:.2f})$:" "\nevery wheel rolls along its link"),
+    }
+    axes[1].plot([], [], color="0.1", lw=1.2, label="allowed: along the link")
+    axes[1].plot([], [], color="0.45", lw=1.0, ls=(0, (2, 2)), label="forbidden: across the link")
+    axes[1].legend(loc="lower right", fontsize=8, framealpha=0.9)
+    fig.tight_layout()
+    fig.data = {"alpha": a, "alpha_dot": a_dot, "xi": xi, "held": held, "moving": moving,
+                "along": along, "across": across, "drawn": drawn}
     plt.close(fig)
     return fig

@@ -18,7 +18,8 @@ import numpy as np
 
 from geomech.locomotion import connection_fields
 from geomech.locomotion.gaits import Gait, paper_gait
-from geomech_book.plotting import OKABE_ITO
+from geomech_book.figures.snake_frames import SnakeArtist, link_segments
+from geomech_book.plotting import pyplot, OKABE_ITO
 from geomech.se2 import SE2
 from geomech.locomotion.snake import KinematicSnake
 
@@ -26,11 +27,7 @@ __all__ = [
     "PHASES",
     "PHASE_LABELS",
     "GAIT_COLORS",
-    "LINK_COLORS",
     "paper_gaits",
-    "snake_segments",
-    "draw_snake",
-    "update_snake",
     "draw_gait",
     "figure8",
     "figure9",
@@ -51,17 +48,10 @@ PHASE_LABELS = {
 }
 #: Colours of the gait curves, by reading (the paper draws its gait in green).
 GAIT_COLORS = {"25deg": OKABE_ITO["green"], "25rad": OKABE_ITO["orange"]}
-#: The colours of the links (the paper draws the middle, body link in red) and of the wheels.
-LINK_COLORS = {"outer": OKABE_ITO["blue"], "body": OKABE_ITO["vermillion"], "wheel": "0.15"}
 ARROW_COLOR = OKABE_ITO["blue"]
 SINGULAR_COLOR = "0.35"
 _TEX = {"x": "x", "y": "y", "theta": r"\theta"}
 
-
-def _plt():
-    import matplotlib.pyplot as plt
-
-    return plt
 
 
 def _height_norm(Z):
@@ -102,76 +92,9 @@ def _color(label, i):
     return (OKABE_ITO["green"], OKABE_ITO["orange"], OKABE_ITO["purple"], OKABE_ITO["sky"])[i % 4]
 
 
-# ---------------------------------------------------------------------- the snake itself
-def snake_segments(snake: KinematicSnake, alpha, g_body: SE2 | None = None, wheel_width: float = 0.35) -> dict:
-    r"""World coordinates of what :func:`draw_snake` draws, for one shape.
-
-    Args:
-        snake: the snake.
-        alpha: one shape ``(N - 1,)``.
-        g_body: the body link's pose (identity by default).
-        wheel_width: the drawn wheel axle's length, as a fraction of the link length.
-
-    Returns:
-        dict with ``"links"`` ``(N, 2, 2)`` (rear end ``f_i`` to front end ``h_i``),
-        ``"wheels"`` ``(n_wheels, 2, 2)`` (a short segment across each wheeled link's centre,
-        along its axle) and ``"joints"`` ``(N - 1, 2)``.
-    """
-    if not isinstance(snake, KinematicSnake):
-        raise TypeError(f"snake_segments: argument 'snake' must be a KinematicSnake, got {type(snake).__name__}")
-    a = np.asarray(alpha, dtype=float)
-    if a.shape != (snake.n_joints,):
-        raise ValueError(f"snake_segments: argument 'alpha' must have shape ({snake.n_joints},), got {a.shape}")
-    fr = snake.frames(a, g_body)
-    n = snake.n_links
-    links = np.array([[fr[f"f{i}"].translation(), fr[f"h{i}"].translation()] for i in range(1, n + 1)])
-    wheels = []
-    for i in snake.wheels:
-        half = 0.5 * wheel_width * snake.link_lengths[i - 1]
-        g = fr[f"g{i}"]
-        wheels.append([g @ np.array([0.0, -half]), g @ np.array([0.0, half])])
-    joints = np.array([fr[f"f{i}"].translation() for i in range(1, n)])
-    return {"links": links, "wheels": np.array(wheels), "joints": joints}
-
-
-def draw_snake(ax, snake: KinematicSnake, alpha, g_body: SE2 | None = None, lw: float = 4.0,
-               alpha_: float = 1.0, outer_color=None, zorder: int = 3) -> dict:
-    """Draw the snake: links as thick lines (the body link in vermillion), wheels as black bars.
-
-    Returns:
-        dict of artists ``"links"`` (list of Line2D), ``"wheels"`` (list), ``"joints"`` (Line2D).
-    """
-    seg = snake_segments(snake, alpha, g_body)
-    outer = LINK_COLORS["outer"] if outer_color is None else outer_color
-    links = []
-    for i, s in enumerate(seg["links"], start=1):
-        col = LINK_COLORS["body"] if i == snake.body_link else outer
-        (ln,) = ax.plot(s[:, 0], s[:, 1], color=col, lw=lw, solid_capstyle="round", alpha=alpha_, zorder=zorder)
-        links.append(ln)
-    wheels = []
-    for s in seg["wheels"]:
-        (ln,) = ax.plot(s[:, 0], s[:, 1], color=LINK_COLORS["wheel"], lw=max(1.0, 0.6 * lw), alpha=alpha_,
-                        solid_capstyle="butt", zorder=zorder + 1)
-        wheels.append(ln)
-    (joints,) = ax.plot(seg["joints"][:, 0], seg["joints"][:, 1], "o", color="white", mec="0.2",
-                        ms=max(2.0, 0.8 * lw), alpha=alpha_, zorder=zorder + 2)
-    return {"links": links, "wheels": wheels, "joints": joints}
-
-
-def update_snake(artists: dict, snake: KinematicSnake, alpha, g_body: SE2 | None = None) -> dict:
-    """Move the artists of :func:`draw_snake` to a new shape and pose; returns the segments."""
-    seg = snake_segments(snake, alpha, g_body)
-    for ln, s in zip(artists["links"], seg["links"]):
-        ln.set_data(s[:, 0], s[:, 1])
-    for ln, s in zip(artists["wheels"], seg["wheels"]):
-        ln.set_data(s[:, 0], s[:, 1])
-    artists["joints"].set_data(seg["joints"][:, 0], seg["joints"][:, 1])
-    return seg
-
-
 # ---------------------------------------------------------------------- Figures 8 and 9
 def _time_figure(kind, phases, periods):
-    plt = _plt()
+    plt = pyplot()
     gaits = paper_gaits(phases)
     fig, axes = plt.subplots(1, len(gaits), figsize=(5.2 * len(gaits), 3.6), sharey=True, squeeze=False)
     data = {}
@@ -288,7 +211,7 @@ def connection_field_figure(component, gaits=None, snake: KinematicSnake | None 
     name = connection_fields.COMPONENTS[k]
     gaits = _gait_dict(gaits, where)
     snake = KinematicSnake.paper() if snake is None else snake
-    plt = _plt()
+    plt = pyplot()
     grid = connection_fields.shape_grid(np.radians(limit_deg), n)
     field = connection_fields.connection_field(snake, grid, name)
     spacing = 2 * limit_deg / (n - 1)
@@ -319,11 +242,11 @@ def connection_field_figure(component, gaits=None, snake: KinematicSnake | None 
         ax.set_ylabel(r"$\alpha_2$ (deg)")
         ax.set_title(_title(label), fontsize=10)
         if name == "y" and np.all(field[np.isfinite(field)] == 0):
-            ax.text(0.97, 0.03, r"$\vec{A}^{\,y} \equiv 0$: no arrows", transform=ax.transAxes, ha="right",
+            ax.text(0.97, 0.03, r"$\vec{\mathbb{A}}^{\,y} \equiv 0$: no arrows", transform=ax.transAxes, ha="right",
                     va="bottom", fontsize=10, bbox=dict(fc="white", ec="0.6"))
     axes[0][0].legend(loc="upper right", fontsize=7, framealpha=0.9)
     tex = _TEX[name]
-    fig.suptitle(f"connection vector field $\\vec{{A}}^{{\\,{tex}}}$: $\\xi_{{{tex}}} = \\vec{{A}}^{{\\,{tex}}} \\cdot \\dot\\alpha$",
+    fig.suptitle(f"connection vector field $\\vec{{\\mathbb{{A}}}}^{{\\,{tex}}}$: $\\xi_{{{tex}}} = \\vec{{\\mathbb{{A}}}}^{{\\,{tex}}} \\cdot \\dot\\alpha$",
                  fontsize=11)
     if height is not None:
         cb = fig.colorbar(mesh, ax=list(axes[0]), shrink=0.8, pad=0.02)
@@ -356,9 +279,10 @@ def shapes_at_points_figure(phases=PHASES, snake: KinematicSnake | None = None):
 
     Returns:
         the Figure; ``fig.data[reading]`` holds ``"t"`` ``(5,)``, ``"alpha"`` ``(5, 2)`` and
-        ``"segments"`` (a list of :func:`snake_segments` dicts).
+        ``"segments"`` (five ``(3, 2, 2)`` link segments,
+        :func:`geomech_book.figures.snake_frames.link_segments`).
     """
-    plt = _plt()
+    plt = pyplot()
     snake = KinematicSnake.paper() if snake is None else snake
     gaits = paper_gaits(phases)
     fig, axes = plt.subplots(len(gaits), 4, figsize=(10.0, 2.3 * len(gaits) + 0.3), squeeze=False)
@@ -368,9 +292,7 @@ def shapes_at_points_figure(phases=PHASES, snake: KinematicSnake | None = None):
         segs = []
         for c in range(4):
             ax = axes[r][c]
-            art = draw_snake(ax, snake, a[c], lw=5)
-            segs.append(snake_segments(snake, a[c]))
-            del art
+            segs.append(SnakeArtist(ax, snake, frames=(), axles=False, lw=5.0, link_alpha=1.0).update(a[c])["links"])
             ax.set_aspect("equal")
             ax.set_xlim(-2.1, 2.1)
             ax.set_ylim(-1.3, 1.3)
@@ -386,7 +308,7 @@ def shapes_at_points_figure(phases=PHASES, snake: KinematicSnake | None = None):
                         arrowprops=dict(arrowstyle="-|>", color="0.4", lw=1))
             ax.text(1.2, -0.9, "front", fontsize=7, color="0.4")
         axes[r][0].set_ylabel(_title(label), fontsize=8)
-        segs.append(snake_segments(snake, a[4]))
+        segs.append(link_segments(snake, a[4]))
         data[label] = {"t": t, "alpha": a, "segments": segs}
     fig.tight_layout()
     fig.data = data
@@ -407,7 +329,7 @@ def height_functions_figure(gaits=None, snake: KinematicSnake | None = None, lim
     where = "height_functions_figure"
     gaits = _gait_dict(gaits, where)
     snake = KinematicSnake.paper() if snake is None else snake
-    plt = _plt()
+    plt = pyplot()
     grid = connection_fields.shape_grid(np.radians(limit_deg), n)
     H = connection_fields.height_functions(snake, grid)
     B = connection_fields.lie_bracket_term(snake, grid)

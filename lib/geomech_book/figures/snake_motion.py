@@ -13,16 +13,10 @@ import numpy as np
 from geomech.locomotion import connection_fields
 from geomech_book.demos import motion as motion_demos
 from geomech.locomotion.gaits import Gait
-from geomech_book.plotting import OKABE_ITO
+from geomech_book.plotting import pyplot, OKABE_ITO
 from geomech.locomotion.snake import KinematicSnake
-from geomech_book.figures.snake_gaits import (
-    PHASES,
-    _title,
-    draw_snake,
-    paper_gaits,
-    snake_segments,
-    update_snake,
-)
+from geomech_book.figures.snake_frames import SnakeArtist, link_segments
+from geomech_book.figures.snake_gaits import PHASE_LABELS, PHASES, paper_gaits
 
 __all__ = [
     "figure13",
@@ -37,11 +31,6 @@ __all__ = [
 READING_COLORS = {"25deg": OKABE_ITO["blue"], "25rad": OKABE_ITO["orange"]}
 READING_STYLES = {"25deg": "-", "25rad": "--"}
 
-
-def _plt():
-    import matplotlib.pyplot as plt
-
-    return plt
 
 
 def _point_times_index(tr, n_points=5):
@@ -69,14 +58,14 @@ def figure13(phases=PHASES, snake: KinematicSnake | None = None, steps_per_perio
     instant (thick black). The dotted vertical line is the start position.
 
     Returns:
-        the Figure; ``fig.data[reading]`` holds ``"trajectory"`` (a :class:`~geomech.locomotion.snake.Trajectory`),
+        the Figure; ``fig.data[reading]`` holds ``"trajectory"`` (a :class:`~geomech.locomotion.reconstruction.Trajectory`),
         ``"points_t"`` ``(5,)``, ``"poses"`` (``SE2`` of batch ``(5, 3)``, the link centres, true
-        world poses), ``"segments"`` (five :func:`~geomech_book.figures.snake_gaits.snake_segments`
-        dicts, true world coordinates) and ``"row_offsets"`` ``(5,)``.
+        world poses), ``"segments"`` (five ``(3, 2, 2)`` link segments,
+        :func:`~geomech_book.figures.snake_frames.link_segments`, true world coordinates) and ``"row_offsets"`` ``(5,)``.
     """
     from geomech.se2 import SE2
 
-    plt = _plt()
+    plt = pyplot()
     snake = KinematicSnake.paper() if snake is None else snake
     gaits = paper_gaits(phases)
     fig, axes = plt.subplots(1, len(gaits), figsize=(5.2 * len(gaits), 6.0), squeeze=False, sharey=True)
@@ -88,8 +77,9 @@ def figure13(phases=PHASES, snake: KinematicSnake | None = None, steps_per_perio
         segs = []
         for k, (i, off) in enumerate(zip(idx, offsets)):
             shift = SE2.from_xy_theta(0.0, off, 0.0)
-            draw_snake(ax, snake, tr.alpha[i], shift @ tr.g[i], lw=3.5, zorder=4)
-            segs.append(snake_segments(snake, tr.alpha[i], tr.g[i]))
+            SnakeArtist(ax, snake, frames=(), axles=False, lw=3.5, link_alpha=1.0, zorder=4).update(
+                tr.alpha[i], shift @ tr.g[i])
+            segs.append(link_segments(snake, tr.alpha[i], tr.g[i]))
             ax.plot(tr.x, tr.y + off, color="0.55", lw=0.9, zorder=5)
             ax.plot(tr.x[: i + 1], tr.y[: i + 1] + off, color="black", lw=2.0, zorder=5)
             ax.plot([tr.x[i]], [tr.y[i] + off], "o", color="black", ms=4, zorder=6)
@@ -103,7 +93,7 @@ def figure13(phases=PHASES, snake: KinematicSnake | None = None, steps_per_perio
         ax.set_ylim(offsets[-1] - 0.6, 0.6)
         ax.set_xlim(-2.1, 2.6)
         d = tr.net_displacement()
-        ax.set_title(f"{_title(label)}\nnet displacement per cycle ({_r(d[0])}, {_r(d[1])}, {_r(d[2])})", fontsize=10)
+        ax.set_title(f"{PHASE_LABELS.get(label, label)}\nnet displacement per cycle ({_r(d[0])}, {_r(d[1])}, {_r(d[2])})", fontsize=10)
         data[label] = {"trajectory": tr, "points_t": tr.t[idx], "poses": tr.link_poses[idx], "segments": segs,
                        "row_offsets": offsets}
     fig.tight_layout()
@@ -119,9 +109,9 @@ def figure14(phases=PHASES, snake: KinematicSnake | None = None, periods: int = 
     the ``y`` panel also shows the paper's claim ``y = 0``.
 
     Returns:
-        the Figure; ``fig.data[reading]`` is the :class:`~geomech.locomotion.snake.Trajectory`.
+        the Figure; ``fig.data[reading]`` is the :class:`~geomech.locomotion.reconstruction.Trajectory`.
     """
-    plt = _plt()
+    plt = pyplot()
     snake = KinematicSnake.paper() if snake is None else snake
     gaits = paper_gaits(phases)
     fig, axes = plt.subplots(3, 1, figsize=(9.0, 7.0), sharex=True)
@@ -132,7 +122,7 @@ def figure14(phases=PHASES, snake: KinematicSnake | None = None, periods: int = 
         T = gait.period
         for ax, values in zip(axes, (tr.x, tr.y, np.degrees(tr.theta))):
             ax.plot(tr.t, values, color=READING_COLORS.get(label, "0.3"), ls=READING_STYLES.get(label, "-"),
-                    lw=1.8, label=_title(label))
+                    lw=1.8, label=PHASE_LABELS.get(label, label))
         data[label] = tr
     axes[1].axhline(0.0, color="0.3", lw=1.0, ls=":", label="the paper's claim $y = 0$")
     for ax, lab in zip(axes, ("$x$ ($L$)", "$y$ ($L$)", r"$\theta$ (deg)")):
@@ -159,7 +149,7 @@ def convergence_figure(study: dict | None = None, snake: KinematicSnake | None =
     Returns:
         the Figure; ``fig.data`` is the study.
     """
-    plt = _plt()
+    plt = pyplot()
     if study is None:
         snake = KinematicSnake.paper() if snake is None else snake
         gait = paper_gaits(("25deg",))["25deg"] if gait is None else gait
@@ -192,7 +182,7 @@ def singular_crossing_figure(phase: str = "25deg", snake: KinematicSnake | None 
     Returns:
         the Figure; ``fig.data`` holds ``"trajectory"``, ``"D"`` ``(T,)`` and ``"crossings"``.
     """
-    plt = _plt()
+    plt = pyplot()
     snake = KinematicSnake.paper() if snake is None else snake
     gait = paper_gaits((phase,))[phase]
     tr = snake.simulate(gait, periods=1, steps_per_period=steps_per_period)
@@ -209,7 +199,7 @@ def singular_crossing_figure(phase: str = "25deg", snake: KinematicSnake | None 
         ax.axhline(0.0, color="0.6", lw=0.8)
         ax.grid(True, lw=0.4, alpha=0.5)
         ax.legend(fontsize=8, loc="upper right")
-    axes[0].set_title(f"{_title(phase)}: crossings of $D = 0$ (dotted) at t = "
+    axes[0].set_title(f"{PHASE_LABELS.get(phase, phase)}: crossings of $D = 0$ (dotted) at t = "
                       + ", ".join(f"{t:.3f}" for t in tr.singular_crossings) + " s", fontsize=10)
     axes[1].set_xlabel("time $t$ (s)")
     axes[1].set_ylabel("body velocity")
@@ -228,7 +218,7 @@ def lateral_velocity_figure(trajectory, frames=("g1", "g2", "g3", "h1", "f3")):
     Returns:
         the Figure; ``fig.data`` holds ``"t"`` and ``"lateral"`` (name -> array).
     """
-    plt = _plt()
+    plt = pyplot()
     t, lat = motion_demos.lateral_velocities(trajectory, frames)
     fig, ax = plt.subplots(figsize=(8.0, 3.8))
     colors = [OKABE_ITO["blue"], OKABE_ITO["vermillion"], OKABE_ITO["green"], OKABE_ITO["orange"], OKABE_ITO["purple"]]
@@ -255,13 +245,14 @@ def multi_cycle_figure(snake: KinematicSnake, gait: Gait, periods: int = 3, step
         the Figure; ``fig.data`` holds ``"trajectory"`` and ``"cycle_poses"`` (``SE2``, batch
         ``(periods + 1,)``).
     """
-    plt = _plt()
+    plt = pyplot()
     tr = snake.simulate(gait, periods=periods, steps_per_period=steps_per_period)
     gk = motion_demos.cycle_poses(tr)
     m = steps_per_period
     fig, ax = plt.subplots(figsize=(9.0, 4.0))
     for k in range(periods + 1):
-        draw_snake(ax, snake, tr.alpha[k * m], tr.g[k * m], lw=3.0, zorder=3)
+        SnakeArtist(ax, snake, frames=(), axles=False, lw=3.0, link_alpha=1.0, zorder=3).update(
+            tr.alpha[k * m], tr.g[k * m])
     ax.plot(tr.x, tr.y, color=OKABE_ITO["vermillion"], lw=1.3, label=f"path of the body link's centre $g_{snake.body_link}$")
     p = gk.translation()
     ax.plot(p[:, 0], p[:, 1], "o", color="black", ms=4, label="$g(kT)$, $k = 0, 1, \\ldots$")
@@ -296,15 +287,14 @@ def crawl_animation(snake: KinematicSnake | None = None, gait: Gait | None = Non
     """
     from matplotlib import animation
 
-    plt = _plt()
+    plt = pyplot()
     snake = KinematicSnake.paper() if snake is None else snake
     gait = paper_gaits(("25deg",))["25deg"] if gait is None else gait
     if steps_per_period % frames_per_period:
         raise ValueError("crawl_animation: 'steps_per_period' must be a multiple of 'frames_per_period'")
     tr = snake.simulate(gait, periods=periods, steps_per_period=steps_per_period)
     idx = np.arange(periods * frames_per_period + 1) * (steps_per_period // frames_per_period)
-    segs = [snake_segments(snake, tr.alpha[i], tr.g[i]) for i in idx]
-    pts = np.concatenate([s["links"].reshape(-1, 2) for s in segs])
+    pts = np.concatenate([link_segments(snake, tr.alpha[i], tr.g[i]).reshape(-1, 2) for i in idx])
     lo, hi = pts.min(axis=0) - 0.3, pts.max(axis=0) + 0.3
     fig, ax = plt.subplots(figsize=(7.5, 7.5 * (hi[1] - lo[1]) / (hi[0] - lo[0]) + 0.7), dpi=dpi)
     plt.close(fig)
@@ -313,12 +303,13 @@ def crawl_animation(snake: KinematicSnake | None = None, gait: Gait | None = Non
     ax.set_aspect("equal")
     ax.grid(True, lw=0.4, alpha=0.5)
     (path,) = ax.plot([], [], color=OKABE_ITO["vermillion"], lw=1.2)
-    art = draw_snake(ax, snake, tr.alpha[0], tr.g[0], lw=4)
+    art = SnakeArtist(ax, snake, frames=(), axles=False, lw=4.0, link_alpha=1.0, zorder=3)
+    art.update(tr.alpha[0], tr.g[0])
     text = ax.text(0.02, 0.95, "", transform=ax.transAxes, fontsize=9, va="top")
 
     def draw(k):
         i = idx[k]
-        update_snake(art, snake, tr.alpha[i], tr.g[i])
+        art.update(tr.alpha[i], tr.g[i])
         path.set_data(tr.x[: i + 1], tr.y[: i + 1])
         text.set_text(f"t = {tr.t[i]:.2f} s   cycle {min(int(tr.t[i] // gait.period) + 1, periods)}")
         return []

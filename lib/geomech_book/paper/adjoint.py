@@ -28,7 +28,8 @@ import functools
 import sympy as sp
 
 from geomech import symbolic
-from geomech import symbolic
+from geomech_book.paper import derivations
+from geomech_book.paper.transcribe import named as _sym
 from geomech_book.paper import (
     Claim,
     PrintedEquation,
@@ -51,21 +52,6 @@ _simp = symbolic.simplify_matrix
 NUMBERS = ("(85) frame", "(89)", "(90)", "(92)")
 
 
-def _sym(name: str, rows: int = 3, cols: int = 3) -> sp.MatrixSymbol:
-    return sp.MatrixSymbol("{" + name + "}", rows, cols)
-
-
-@functools.cache
-def _g() -> sp.Matrix:
-    return symbolic.se2_matrix(*_POSE)
-
-
-@functools.cache
-def _g_dot_matrix() -> sp.Matrix:
-    """d/dt of the matrix g(t) along rates (x_dot, y_dot, theta_dot)."""
-    return _simp(symbolic.time_derivative(_g(), _POSE, _RATES))
-
-
 @functools.cache
 def _xi_b() -> sp.Matrix:
     """Body velocity T_gL_{g^-1} g_dot (paper eq. (65)): a Jacobian of the left action."""
@@ -79,7 +65,7 @@ def _xi_s() -> sp.Matrix:
 
 
 def _claims_89():
-    g, G_dot = _g(), _g_dot_matrix()
+    g, G_dot = derivations.g(), derivations.g_dot_matrix()
     g_xib = _simp(g * symbolic.hat(_xi_b()))
     xis_g = _simp(symbolic.hat(_xi_s()) * g)
     # both sides equal g_dot, hence each other
@@ -90,13 +76,13 @@ def _claims_89():
 
 
 def _claims_90():
-    g = _g()
+    g = derivations.g()
     return [Claim(r"\hat\xi^b", symbolic.hat(_xi_b()), r"g^{-1} \hat\xi^s g",
                   _simp(symbolic.inverse(g) * symbolic.hat(_xi_s()) * g))]
 
 
 def _claims_92():
-    g = _g()
+    g = derivations.g()
     return [Claim(r"\hat\xi^s", symbolic.hat(_xi_s()), r"g\, \hat\xi^b g^{-1}",
                   _simp(g * symbolic.hat(_xi_b()) * symbolic.inverse(g)))]
 
@@ -109,7 +95,7 @@ def _origin_point_velocity() -> sp.Matrix:
 
 def _claims_85():
     v_world = _origin_point_velocity()
-    R = _g()[:2, :2]
+    R = derivations.g()[:2, :2]
     v_body = _simp(R.T * v_world)
     linear = _xi_s()[:2, 0]
     return [

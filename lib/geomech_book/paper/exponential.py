@@ -32,8 +32,10 @@ import sympy as sp
 
 from geomech_book.demos import exponential_symbolic
 from geomech_book import paper
+from geomech_book.paper import derivations
+from geomech_book.paper.transcribe import add as _add, named as _sym
 from geomech import symbolic
-from geomech_book.paper import Claim, PrintedEquation
+from geomech_book.paper import Claim
 from geomech_book.paper import (
     delta_theta,
     delta_x,
@@ -60,34 +62,15 @@ _XI = (xi_x, xi_y, xi_theta)
 _FIX_DELTA_T = r"the denominator $\delta_t$ read as $\delta t$"
 
 
-def _sym(name: str, rows: int = 3, cols: int = 3) -> sp.MatrixSymbol:
-    """A named matrix for the statement of a claim (the name is LaTeX, kept verbatim)."""
-    return sp.MatrixSymbol("{" + name + "}", rows, cols)
-
-
 def _statement(lhs: str, rhs: str) -> sp.Eq:
     return sp.Eq(_sym(lhs), _sym(rhs), evaluate=False)
 
 
-def _add(number, section, description, printed, derived, **kw) -> PrintedEquation:
-    return paper.register(PrintedEquation(number, section, description, printed, derived, **kw))
-
-
 # ----------------------------------------------------------------------------- derivations
-@functools.cache
-def _g() -> sp.Matrix:
-    return symbolic.se2_matrix(*exponential_symbolic.POSE)
-
-
-@functools.cache
-def _g_inv() -> sp.Matrix:
-    return symbolic.inverse(_g())
-
-
 @functools.cache
 def _g_dot() -> sp.Matrix:
     """d/dt of the matrix g(t), written with the rates (x_dot, y_dot, theta_dot)."""
-    return symbolic.simplify_matrix(symbolic.time_derivative(_g(), exponential_symbolic.POSE, exponential_symbolic.RATES))
+    return symbolic.simplify_matrix(symbolic.time_derivative(derivations.g(), exponential_symbolic.POSE, exponential_symbolic.RATES))
 
 
 def _g_plus() -> sp.Matrix:
@@ -108,7 +91,7 @@ def _at_dt0() -> dict:
 def _printed_numerator_30() -> sp.Matrix:
     """g^-1(t) g(t+dt) - g^-1 g_delta at dt = 0, with g_delta = g^-1(t) g(t+dt) (eq. (28))."""
     f = _at_dt0()
-    return symbolic.simplify_matrix(_g_inv() * f["later"] - _g_inv() * f["right"])
+    return symbolic.simplify_matrix(derivations.g_inv() * f["later"] - derivations.g_inv() * f["right"])
 
 
 def _printed_numerator_31() -> sp.Matrix:
@@ -120,13 +103,13 @@ def _printed_numerator_31() -> sp.Matrix:
 def _printed_numerator_32() -> sp.Matrix:
     """g(t+dt) g^-1(t) - g_delta g^-1(t) at dt = 0, g_delta the left displacement g(t+dt) g^-1(t)."""
     f = _at_dt0()
-    return symbolic.simplify_matrix(f["later"] * _g_inv() - f["left"] * _g_inv())
+    return symbolic.simplify_matrix(f["later"] * derivations.g_inv() - f["left"] * derivations.g_inv())
 
 
 def _printed_numerator_33() -> sp.Matrix:
     """(g(t+dt) - g_delta) g^-1(t) at dt = 0."""
     f = _at_dt0()
-    return symbolic.simplify_matrix((f["later"] - f["left"]) * _g_inv())
+    return symbolic.simplify_matrix((f["later"] - f["left"]) * derivations.g_inv())
 
 
 def _numerator_29(side: str) -> sp.Matrix:
@@ -174,7 +157,7 @@ _add(
     _statement(r"g_\delta", r"g^{-1}(t)\, g(t+\delta t)"),
     lambda: [
         Claim(r"g(t)\, g_\delta,\ g(t+\delta t) = g(x^+, y^+, \theta^+)",
-              symbolic.simplify_matrix(_g() * (_g_inv() * _g_plus())),
+              symbolic.simplify_matrix(derivations.g() * (derivations.g_inv() * _g_plus())),
               r"g(t+\delta t)\ \text{(}g_\delta\text{ is the right shift of the text)}", _g_plus()),
         Claim(r"g_\delta\big\vert_{\delta t = 0}", _at_dt0()["right"], "e", sp.eye(3)),
     ],
@@ -226,7 +209,7 @@ _add(
         Claim(r"\left(g(t+\delta t) - g_\delta\right)\big\vert_{\delta t = 0}\ \text{(printed numerator)}",
               _printed_numerator_31(),
               _NUM29_RIGHT, _numerator_29("right")),
-        Claim(r"g^{-1}(t)\, \dot g(t)", symbolic.simplify_matrix(_g_inv() * _g_dot()),
+        Claim(r"g^{-1}(t)\, \dot g(t)", symbolic.simplify_matrix(derivations.g_inv() * _g_dot()),
               r"\lim_{\delta t \to 0} \frac{g_\delta - e}{\delta t}\ \text{(29)}", exponential_symbolic.group_velocity("right")),
     ],
     kind="claim",
@@ -269,7 +252,7 @@ _add(
         Claim(r"\left(g(t+\delta t) - g_\delta\right) g^{-1}(t)\big\vert_{\delta t = 0}"
               r"\ \text{(printed numerator)}", _printed_numerator_33(),
               _NUM29_LEFT, _numerator_29("left")),
-        Claim(r"\dot g(t)\, g^{-1}(t)", symbolic.simplify_matrix(_g_dot() * _g_inv()),
+        Claim(r"\dot g(t)\, g^{-1}(t)", symbolic.simplify_matrix(_g_dot() * derivations.g_inv()),
               r"\lim_{\delta t \to 0} \frac{g_\delta - e}{\delta t}\ \text{(29), left displacement}",
               exponential_symbolic.group_velocity("left")),
     ],
@@ -294,7 +277,7 @@ _DELTAS = (delta_x, delta_y, delta_theta)
 
 def _taylor_printed() -> sp.ImmutableMatrix:
     """e + sum_i (dg/dq^i)|_e delta_i, entry by entry with unevaluated derivatives (doit evaluates)."""
-    g = _g()
+    g = derivations.g()
     return sp.ImmutableMatrix(3, 3, lambda i, j: sp.eye(3)[i, j] + sum(
         sp.Subs(sp.Derivative(g[i, j], q), (x, y, theta), (0, 0, 0)) * d
         for q, d in zip(exponential_symbolic.POSE, _DELTAS)))
@@ -430,14 +413,14 @@ _add(
 # ----------------------------------------------------------------------------- (36)-(39)
 _add(
     "(36)", "2.8", "the spatial velocity ξˢ = ġ(t) g⁻¹(t)",
-    sp.MatMul(sp.ImmutableMatrix(_g_dot()), sp.ImmutableMatrix(_g_inv()), evaluate=False),
+    sp.MatMul(sp.ImmutableMatrix(_g_dot()), sp.ImmutableMatrix(derivations.g_inv()), evaluate=False),
     lambda: exponential_symbolic.group_velocity("left"),
     lhs_latex=r"\xi^s",
     printed_latex=r"\dot g(t)\, g^{-1}(t)",
 )
 _add(
     "(37)", "2.8", "the body (local) velocity ξᵇ = g⁻¹(t) ġ(t)",
-    sp.MatMul(sp.ImmutableMatrix(_g_inv()), sp.ImmutableMatrix(_g_dot()), evaluate=False),
+    sp.MatMul(sp.ImmutableMatrix(derivations.g_inv()), sp.ImmutableMatrix(_g_dot()), evaluate=False),
     lambda: exponential_symbolic.group_velocity("right"),
     lhs_latex=r"\xi^b",
     printed_latex=r"g^{-1}(t)\, \dot g(t)",
@@ -447,7 +430,7 @@ _add(
     _statement(r"\dot g(t)", r"\xi^s g(t)"),
     lambda: [Claim(r"\dot g(t)", _g_dot(),
                    r"\xi^s g(t),\ \xi^s = \lim (g_\delta - e)/\delta t\ \text{(left displacement)}",
-                   exponential_symbolic.group_velocity("left") * _g())],
+                   exponential_symbolic.group_velocity("left") * derivations.g())],
     kind="claim",
     printed_latex=r"\dot g(t) = \xi^s g(t)",
 )
@@ -456,7 +439,7 @@ _add(
     _statement(r"\dot g(t)", r"g(t) \xi^b"),
     lambda: [Claim(r"\dot g(t)", _g_dot(),
                    r"g(t)\,\xi^b,\ \xi^b = \lim (g_\delta - e)/\delta t\ \text{(28)-(29)}",
-                   _g() * exponential_symbolic.group_velocity("right"))],
+                   derivations.g() * exponential_symbolic.group_velocity("right"))],
     kind="claim",
     printed_latex=r"\dot g(t) = g(t)\, \xi^b",
 )

@@ -36,6 +36,8 @@ import functools
 import sympy as sp
 
 from geomech_book import paper
+from geomech_book.paper import derivations
+from geomech_book.paper.transcribe import named as _sym
 from geomech import symbolic
 from geomech_book.paper import Claim, PrintedEquation
 
@@ -97,52 +99,22 @@ def lifted_action_from_velocities(action: str, g_xyt=_POSE, h_xyt=_ACTOR, rates=
 
 # ----------------------------------------------------------------------------- derivations
 @functools.cache
-def _g() -> sp.Matrix:
-    return symbolic.se2_matrix(*_POSE)
-
-
-@functools.cache
-def _h() -> sp.Matrix:
-    return symbolic.se2_matrix(*_ACTOR)
-
-
-@functools.cache
-def _g_inv() -> sp.Matrix:
-    return symbolic.inverse(_g())
-
-
-@functools.cache
-def _h_inv() -> sp.Matrix:
-    return symbolic.inverse(_h())
-
-
-@functools.cache
 def _hg_inv() -> sp.Matrix:
     """(h g)^-1 = g^-1 h^-1 (inverting the 3x3 product directly leaves sympy a mess)."""
-    return symbolic.compose(_g_inv(), _h_inv())
+    return symbolic.compose(derivations.g_inv(), derivations.h_inv())
 
 
 @functools.cache
 def _gh_inv() -> sp.Matrix:
     """(g h)^-1 = h^-1 g^-1."""
-    return symbolic.compose(_h_inv(), _g_inv())
-
-
-@functools.cache
-def _hg() -> sp.Matrix:
-    return symbolic.compose(_h(), _g())
-
-
-@functools.cache
-def _gh() -> sp.Matrix:
-    return symbolic.compose(_g(), _h())
+    return symbolic.compose(derivations.h_inv(), derivations.g_inv())
 
 
 # The matrix velocities of g(t), h g(t) and g(t) h are the ones geomech_book.paper derives for
 # eqs. (57)-(59) and (70)-(73).
-_g_dot = paper._g_dot_matrix
-_hg_dot = paper._hg_matrix_velocity
-_gh_dot = paper._gh_matrix_velocity
+_g_dot = derivations.g_dot_matrix
+_hg_dot = derivations.hg_matrix_velocity
+_gh_dot = derivations.gh_matrix_velocity
 
 
 @functools.cache
@@ -155,10 +127,6 @@ def _xi_b_hat() -> sp.Matrix:
 def _xi_s_hat() -> sp.Matrix:
     """hat(T_gR_{g^-1} g_dot): the spatial velocity from the lifted action (paper eq. (80))."""
     return symbolic.hat(list(_simp(symbolic.TgRginv(_POSE) * sp.Matrix(_RATES))))
-
-
-def _sym(name: str, rows: int = 3, cols: int = 3) -> sp.MatrixSymbol:
-    return sp.MatrixSymbol("{" + name + "}", rows, cols)
 
 
 def _eq(lhs: str, rhs: str, rows: int = 3, cols: int = 3):
@@ -195,8 +163,8 @@ def _register_all() -> None:
         "(52)", "2.9", "ġ = g ξᵇ, so ξᵇ = g⁻¹ ġ (the body velocity)",
         _eq(r"\dot g", r"g \xi^b"),
         lambda: [
-            Claim(r"\dot g", _g_dot(), r"g\,\hat\xi^b", _simp(_g() * _xi_b_hat())),
-            Claim(_XIB, _xi_b_hat(), r"g^{-1}\dot g", _simp(_g_inv() * _g_dot())),
+            Claim(r"\dot g", _g_dot(), r"g\,\hat\xi^b", _simp(derivations.g() * _xi_b_hat())),
+            Claim(_XIB, _xi_b_hat(), r"g^{-1}\dot g", _simp(derivations.g_inv() * _g_dot())),
         ],
         kind="claim",
         printed_latex=r"\dot{g} = g \xi^{b} \Rightarrow \xi^{b} = g^{-1} \dot{g}",
@@ -205,7 +173,7 @@ def _register_all() -> None:
         "(53)", "2.9", "(hg)˙ = h g ξᵇ, so ξᵇ = (hg)⁻¹(hg)˙: L_h keeps the body velocity",
         _eq(r"(\dot{hg})", r"h g \xi^b"),
         lambda: [
-            Claim(r"(\dot{hg})", _hg_dot(), r"h g\,\hat\xi^b", _simp(_hg() * _xi_b_hat())),
+            Claim(r"(\dot{hg})", _hg_dot(), r"h g\,\hat\xi^b", _simp(derivations.hg() * _xi_b_hat())),
             Claim(_XIB, _xi_b_hat(), r"(h g)^{-1}(\dot{hg})", _simp(_hg_inv() * _hg_dot())),
         ],
         kind="claim",
@@ -221,22 +189,22 @@ def _register_all() -> None:
         "(54)", "2.9", "(hg)⁻¹(hg)˙ = g⁻¹ ġ",
         _eq(r"(h g)^{-1}(\dot{hg})", r"g^{-1}\dot g"),
         lambda: [Claim(r"(h g)^{-1}(\dot{hg})", _simp(_hg_inv() * _hg_dot()),
-                       r"g^{-1}\dot g", _simp(_g_inv() * _g_dot()))],
+                       r"g^{-1}\dot g", _simp(derivations.g_inv() * _g_dot()))],
         kind="claim",
     )
     add(
         "(55)", "2.9", "(hg)˙ = [(hg) g⁻¹] ġ",
         _eq(r"(\dot{hg})", r"\left[(h g) g^{-1}\right]\dot g"),
         lambda: [Claim(r"(\dot{hg})", _hg_dot(), r"\left[(h g) g^{-1}\right]\dot g",
-                       _simp(_simp(_hg() * _g_inv()) * _g_dot()))],
+                       _simp(_simp(derivations.hg() * derivations.g_inv()) * _g_dot()))],
         kind="claim",
     )
     add(
         "(67)", "2.9", "ġ = ξˢ g, so ξˢ = ġ g⁻¹ (the spatial velocity)",
         _eq(r"\dot g", r"\xi^s g"),
         lambda: [
-            Claim(r"\dot g", _g_dot(), r"\hat\xi^s g", _simp(_xi_s_hat() * _g())),
-            Claim(_XIS, _xi_s_hat(), r"\dot g\, g^{-1}", _simp(_g_dot() * _g_inv())),
+            Claim(r"\dot g", _g_dot(), r"\hat\xi^s g", _simp(_xi_s_hat() * derivations.g())),
+            Claim(_XIS, _xi_s_hat(), r"\dot g\, g^{-1}", _simp(_g_dot() * derivations.g_inv())),
         ],
         kind="claim",
         printed_latex=r"\dot{g} = \xi^{s} g \Rightarrow \xi^{s} = \dot{g} g^{-1}",
@@ -245,9 +213,9 @@ def _register_all() -> None:
         "(68)", "2.9", "(gh)˙ = ξˢ g h, solved for ξˢ",
         _eq(r"(\dot{gh})", r"\xi^s g h"),
         lambda: [
-            Claim(r"(\dot{gh})", _gh_dot(), r"\hat\xi^s g h", _simp(_xi_s_hat() * _gh())),
-            Claim(r"\hat\xi^s\,(g \dot g)", _simp(_xi_s_hat() * _g() * _g_dot()),
-                  r"g h", _gh()),
+            Claim(r"(\dot{gh})", _gh_dot(), r"\hat\xi^s g h", _simp(_xi_s_hat() * derivations.gh())),
+            Claim(r"\hat\xi^s\,(g \dot g)", _simp(_xi_s_hat() * derivations.g() * _g_dot()),
+                  r"g h", derivations.gh()),
         ],
         kind="claim",
         printed_latex=r"(\dot{gh}) = \xi^{s} g h \Rightarrow \xi^{s} = (g h)(g \dot{g})^{-1}",
@@ -265,7 +233,7 @@ def _register_all() -> None:
         "(69)", "2.9", "(gh)˙ (gh)⁻¹ = ġ g⁻¹",
         _eq(r"(\dot{gh})(g h)^{-1}", r"\dot g\, g^{-1}"),
         lambda: [Claim(r"(\dot{gh})(g h)^{-1}", _simp(_gh_dot() * _gh_inv()),
-                       r"\dot g\, g^{-1}", _simp(_g_dot() * _g_inv()))],
+                       r"\dot g\, g^{-1}", _simp(_g_dot() * derivations.g_inv()))],
         kind="claim",
     )
 

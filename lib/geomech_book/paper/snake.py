@@ -1,12 +1,11 @@
 r"""Printed equations of paper Section 3 and Appendix D (the three-link kinematic snake).
 
 Registered by the chapters "The three-link kinematic snake" and "Local velocities and the
-local connection". The transcriptions come from one place,
-:func:`geomech.symbolic.snake.printed_equations` (the records of eqs. (102)-(122),
-(A18)-(A40) with their typographic fixes); this module reuses them and adds the printed statements that are products or
-relations of those matrices, transcribing only what that function does not hold: the pose
-(100), the shift matrices ``T(+-L/2)`` and the adjoint matrices ``Ad^-1`` printed as factors,
-and the vectors of the appendix's velocity derivations (A31)-(A33), (A37).
+local connection". The printed matrices are typed in once, in
+``_transcriptions`` (eqs. (102)-(122), (A18)-(A40) with their typographic fixes), together
+with the pose (100), the shift matrices ``T(+-L/2)`` and the adjoint matrices ``Ad^-1`` printed
+as factors, and the vectors of the appendix's velocity derivations (A31)-(A33), (A37); the
+printed products and relations of those matrices are built from them.
 
 Every ``derived`` value comes from :mod:`geomech.symbolic.snake` (the frames by composing
 relative poses, the Jacobians by propagating velocities with the inverse adjoint, the
@@ -30,9 +29,8 @@ Not registered: (121) defines the gait (there is nothing to derive; its derivati
 checked), and the paper has no equation (A36) (its numbering jumps from (A35) to (A37)).
 
 Importing this module registers the records (once); :func:`geomech_book.paper.equations` imports
-it automatically. It takes the printed forms from
-:func:`geomech.symbolic.snake.transcriptions`, so the derivations (seconds of sympy) run only
-when a record is checked, not on import.
+it automatically. The derivations (seconds of sympy) run only when a record is checked, not on
+import.
 
 Example:
     >>> from geomech_book import errata
@@ -52,20 +50,9 @@ from geomech_book import paper
 from geomech.symbolic import snake as snake_symbolic
 from geomech import symbolic
 from geomech_book.paper import Claim, PrintedEquation
+from geomech_book.paper.transcribe import column as _col, matrix as _M, named as _sym
 
-__all__ = ["NUMBERS", "SECTION_TITLES", "y_acceleration_at_start"]
-
-#: The sections this module adds to :data:`geomech_book.paper.SECTIONS`.
-SECTION_TITLES = {
-    "3": "Results: the three-link kinematic snake",
-    "3.1": "Calculation of the position of the coordinate systems of the symmetric three-link kinematic snake",
-    "3.2": "Calculation of local velocities of a three-link kinematic snake",
-    "3.3": "Depiction of local connections using vector fields",
-    "4": "Conclusions",
-    "D": "Appendix D (link frames and local velocities of the three-link snake)",
-}
-for _key, _title in SECTION_TITLES.items():
-    paper.register_section(_key, _title)
+__all__ = ["NUMBERS", "y_acceleration_at_start"]
 
 L = snake_symbolic.L
 _h = L / 2
@@ -73,33 +60,144 @@ _c1, _s1, _c2, _s2 = sp.cos(snake_symbolic.alpha1), sp.sin(snake_symbolic.alpha1
 _ct, _st = sp.cos(snake_symbolic.theta), sp.sin(snake_symbolic.theta)
 
 
-# ----------------------------------------------------------------------------- helpers
-@functools.lru_cache(maxsize=None)
-def _data() -> dict:
-    """The transcriptions of :func:`geomech.symbolic.snake.transcriptions`, by number.
+# ----------------------------------------------------------------------------- transcriptions
+_x, _y, _theta = snake_symbolic.x, snake_symbolic.y, snake_symbolic.theta
+_xi_x, _xi_y, _xi_theta = snake_symbolic.xi_x, snake_symbolic.xi_y, snake_symbolic.xi_theta
+_ad1, _ad2 = snake_symbolic.alphadot1, snake_symbolic.alphadot2
 
-    Their derivations run only when a record is checked (importing this module stays quick).
+
+def _rows_104():
+    """h1 of (104) and (A24) (in (104) after its typographic fix, row 2)."""
+    a = _theta + snake_symbolic.alpha1
+    return [[sp.cos(a), -sp.sin(a), _x + L * sp.cos(a) + _h * _ct],
+            [sp.sin(a), sp.cos(a), _y + L * sp.sin(a) + _h * _st], [0, 0, 1]]
+
+
+def _link3(shift):
+    """The frames of link 3 (heading theta - alpha2, printed with alpha2 - theta) at `shift` from h3."""
+    d = snake_symbolic.alpha2 - _theta
+    return [[sp.cos(d), sp.sin(d), _x - shift * sp.cos(d) - _h * _ct],
+            [-sp.sin(d), sp.cos(d), _y + shift * sp.sin(d) - _h * _st], [0, 0, 1]]
+
+
+def _velocities_link1(far):
+    """xi_g1 (far = L/2) and xi_h1 (far = L) of (111), (A34), (A35)."""
+    lateral = _xi_y + _xi_theta * _h
+    return [_xi_x * _c1 + lateral * _s1, -_xi_x * _s1 + far * (_xi_theta + _ad1) + lateral * _c1, _xi_theta + _ad1]
+
+
+def _velocities_link3(far):
+    """xi_h3 (far = 0), xi_g3 (far = L/2) and xi_f3 (far = L) of (114), (A38), (A40)."""
+    lateral = _xi_y - _xi_theta * _h
+    return [_xi_x * _c2 - lateral * _s2, _xi_x * _s2 - far * (_xi_theta - _ad2) + lateral * _c2, _xi_theta - _ad2]
+
+
+@functools.lru_cache(maxsize=None)
+def _transcriptions() -> dict:
+    """The printed matrices of (102)-(122), (A18)-(A40), typed in with their typographic fixes.
+
+    Each is typed as printed (the typeset form, slips included, is in
+    :data:`geomech_book.paper.printed_tex.AS_PRINTED`); the corrections are listed in the
+    records registered below.
     """
-    return {e["number"]: e for e in snake_symbolic.transcriptions()}
+    j_g2 = sp.Matrix.hstack(sp.eye(3), sp.zeros(3, 2))
+    xp, yp, tp = sp.symbols("x y theta", real=True)
+    printed = {
+        "(102)": [[_ct, -_st, _x + _h * _ct], [_st, _ct, _y + _h * _st], [0, 0, 1]],
+        "(104)": _rows_104(),
+        "(105)": [[_ct, -_st, _x - _h * _ct], [_st, _ct, _y - _h * _st], [0, 0, 1]],
+        "(107)": _link3(L),
+        "(A18)": [[_c1, -_s1, 0], [_s1, _c1, 0], [0, 0, 1]],
+        "(A20)": [[sp.cos(_theta + snake_symbolic.alpha1), -sp.sin(_theta + snake_symbolic.alpha1), _x + _h * _ct],
+                  [sp.sin(_theta + snake_symbolic.alpha1), sp.cos(_theta + snake_symbolic.alpha1), _y + _h * _st],
+                  [0, 0, 1]],
+        "(A22)": [[sp.cos(_theta + snake_symbolic.alpha1), -sp.sin(_theta + snake_symbolic.alpha1),
+                   _x + _h * sp.cos(_theta + snake_symbolic.alpha1) + _h * _ct],
+                  [sp.sin(_theta + snake_symbolic.alpha1), sp.cos(_theta + snake_symbolic.alpha1),
+                   _y + _h * sp.sin(_theta + snake_symbolic.alpha1) + _h * _st], [0, 0, 1]],
+        "(A24)": _rows_104(),
+        "(A25)": [[_c2, _s2, 0], [-_s2, _c2, 0], [0, 0, 1]],
+        "(A26)": _link3(0),
+        "(A28)": _link3(_h),
+        "(A30)": _link3(L),
+        "(108)": j_g2,
+        "(109) general": [[sp.cos(tp), sp.sin(tp), xp * sp.sin(tp) - yp * sp.cos(tp)],
+                          [-sp.sin(tp), sp.cos(tp), xp * sp.cos(tp) + yp * sp.sin(tp)], [0, 0, 1]],
+        "(109)": [[1, 0, 0], [0, 1, _h], [0, 0, 1]],
+        "(110)": [[_xi_x], [_xi_y + _xi_theta * _h], [_xi_theta]],
+        "(111)": [[e] for e in _velocities_link1(_h)],
+        "(A34)": [[e] for e in _velocities_link1(_h)],
+        # (112) as printed: row 2 lacks the factor cos(alpha1) of (xi_y + xi_theta L/2)
+        "(112)": [[_xi_x * _c1 + (_xi_y + _xi_theta * _h) * _s1],
+                  [-_xi_x * _s1 + L * (_xi_theta + _ad1) + (_xi_y + _xi_theta * _h)], [_xi_theta + _ad1]],
+        "(A35)": [[e] for e in _velocities_link1(L)],
+        "(113)": [[_xi_x], [_xi_y - _xi_theta * _h], [_xi_theta]],
+        "(114)": [[e] for e in _velocities_link3(L)],
+        "(A38)": [[e] for e in _velocities_link3(0)],
+        "(A40)": [[e] for e in _velocities_link3(_h)],
+        "(115)": [[_c1, _s1, _h * _s1, 0, 0], [-_s1, _c1, _h * (1 + _c1), _h, 0], [0, 0, 1, 1, 0]],
+        "(116)": j_g2,
+        # (117) as printed after its typographic fix: entry (3, 5) is +1
+        "(117)": [[_c2, -_s2, _h * _s2, 0, 0], [_s2, _c2, -_h * (1 + _c2), 0, _h], [0, 0, 1, 0, 1]],
+        "(118)": [[-_s1, _c1, _h * (1 + _c1), _h, 0], [0, 1, 0, 0, 0], [_s2, _c2, -_h * (1 + _c2), 0, _h]],
+        "(119)": sp.Matrix([[_h * (_c2 + 1), _h * (_c1 + 1)], [0, 0], [_s2, _s1]]) / _D_PRINTED,
+    }
+    return {n: sp.ImmutableMatrix(m) for n, m in printed.items()}
+
+
+#: The paper's printed denominator D of (119) (eq. (120)).
+_D_PRINTED = (sp.sin(snake_symbolic.alpha1) - sp.sin(snake_symbolic.alpha2)
+              + sp.sin(snake_symbolic.alpha1 - snake_symbolic.alpha2))
 
 
 def _printed(number: str) -> sp.ImmutableMatrix:
-    """The printed form of ``number`` (typographic fixes applied), from snake_symbolic."""
-    value = _data()[number]["printed_fixed"]
-    return sp.ImmutableMatrix(value) if isinstance(value, sp.MatrixBase) else value
+    """The printed form of ``number`` (typographic fixes applied)."""
+    return _transcriptions()[number]
+
+
+def _frame(name: str):
+    return lambda: snake_symbolic.frames()[name]
+
+
+def _frame_relative(frame: str, to: str):
+    """The pose of ``frame`` relative to ``to``: ``to^-1 frame``."""
+    return lambda: symbolic.compose(symbolic.inverse(snake_symbolic.frames()[to]), snake_symbolic.frames()[frame])
+
+
+def _velocity(name: str):
+    """The body velocity of frame ``name`` as J_frame [xi; alpha_dot] (snake_symbolic)."""
+    return lambda: snake_symbolic.frame_jacobians()[name] * snake_symbolic.velocity_vector()
+
+
+def _jacobian(name: str):
+    return lambda: snake_symbolic.frame_jacobians()[name]
+
+
+def _ad_inverse_of_pose(xyt):
+    """Ad of the inverse of the pose ``xyt``, by conjugation (paper eqs. (88), (90))."""
+    return lambda: symbolic.adjoint(symbolic.inverse(symbolic.se2_matrix(*xyt)))
+
+
+_DERIVED = {
+    "(102)": _frame("h2"), "(104)": _frame("h1"), "(105)": _frame("f2"), "(107)": _frame("f3"),
+    "(A18)": _frame_relative("f1", "h2"), "(A20)": _frame("f1"), "(A22)": _frame("g1"),
+    "(A24)": _frame("h1"), "(A25)": _frame_relative("h3", "f2"), "(A26)": _frame("h3"),
+    "(A28)": _frame("g3"), "(A30)": _frame("f3"),
+    "(108)": _jacobian("g2"), "(116)": _jacobian("g2"), "(115)": _jacobian("g1"), "(117)": _jacobian("g3"),
+    "(109) general": _ad_inverse_of_pose(sp.symbols("x y theta", real=True)),
+    "(109)": _ad_inverse_of_pose((_h, 0, 0)),
+    "(110)": _velocity("h2"), "(111)": _velocity("g1"), "(A34)": _velocity("g1"), "(112)": _velocity("h1"),
+    "(A35)": _velocity("h1"), "(113)": _velocity("f2"), "(114)": _velocity("f3"), "(A38)": _velocity("h3"),
+    "(A40)": _velocity("g3"),
+    "(118)": snake_symbolic.pfaffian,
+    "(119)": snake_symbolic.connection,
+    "(120)": lambda: snake_symbolic.constraint_determinant() / _h,
+}
 
 
 def _derived_of(number: str):
-    """A ``derived`` callable returning snake_symbolic's derivation for ``number``."""
-    return lambda: _data()[number]["derived"]()
-
-
-def _M(rows) -> sp.ImmutableMatrix:
-    return sp.ImmutableMatrix(rows)
-
-
-def _col(*entries) -> sp.ImmutableMatrix:
-    return sp.ImmutableMatrix([[e] for e in entries])
+    """The ``derived`` callable of ``number``: the derivation of :mod:`geomech.symbolic.snake`."""
+    return _DERIVED[number]
 
 
 def _mul(*factors):
@@ -111,19 +209,6 @@ def _sum(*terms):
     return sp.MatAdd(*terms, evaluate=False)
 
 
-def _sym(name: str, rows: int = 3, cols: int = 3) -> sp.MatrixSymbol:
-    return sp.MatrixSymbol("{" + name + "}", rows, cols)
-
-
-def _frame(name: str):
-    return lambda: snake_symbolic.frames()[name]
-
-
-def _velocity(name: str):
-    """The body velocity of frame ``name`` as J_frame [xi; alpha_dot] (snake_symbolic)."""
-    return lambda: snake_symbolic.frame_jacobians()[name] * snake_symbolic.velocity_vector()
-
-
 _NUMBERS: list = []
 
 
@@ -133,7 +218,6 @@ def _add(number, section, description, printed, derived, **kw) -> PrintedEquatio
 
 
 # ----------------------------------------------------------------------------- transcriptions
-# Only what snake_symbolic.printed_equations() does not hold, each typed as printed.
 #: (100): the pose of the body link g2.
 _G2_PRINTED = _M([[_ct, -_st, snake_symbolic.x], [_st, _ct, snake_symbolic.y], [0, 0, 1]])
 
@@ -215,8 +299,8 @@ _add("(109) general", "3.2", "the middle matrix of (109) as the inverse adjoint 
 
 
 def _claims_109_pose():
-    middle = _data()["(109) general"]["printed"]
-    ad_h2 = _data()["(109)"]["derived"]()
+    middle = _printed("(109) general")
+    ad_h2 = _derived_of("(109)")()
     relative = middle.subs({snake_symbolic.x: _h, snake_symbolic.y: 0, snake_symbolic.theta: 0})
     return [
         Claim(r"\mathrm{Ad}^{-1}_{h_2,g_2}", ad_h2,
@@ -231,7 +315,7 @@ _add(
     sp.Eq(_sym(r"\mathrm{Ad}^{-1}_{h_2,g_2}"), _sym(r"\mathrm{Ad}_{g_2^{-1}}"), evaluate=False),
     _claims_109_pose,
     kind="claim",
-    printed_latex=(r"\mathrm{Ad}^{-1}_{h_2,g_2} = " + paper.latex(_data()["(109) general"]["printed"])
+    printed_latex=(r"\mathrm{Ad}^{-1}_{h_2,g_2} = " + paper.latex(_printed("(109) general"))
                    + r"\ \text{with } (x, y, \theta) \text{ the pose of } g_2 \text{ (eq. (100))}"),
     error_kind="wrong label",
     explanation=(
@@ -300,7 +384,7 @@ _add("(118)", "3.2", "the Pfaffian (no lateral slip) constraint matrix ω, with 
 _add("(119)", "3.2", "the local connection A(α), ξ = A(α) α̇", _printed("(119)"), _derived_of("(119)"),
      lhs_latex=r"\mathbb{A}")
 _add("(120)", "3.2", "the denominator D of A (det of the constraints on ξ, divided by L/2)",
-     _printed("(120)"), _derived_of("(120)"), lhs_latex="D")
+     _D_PRINTED, _derived_of("(120)"), lhs_latex="D")
 
 # ----------------------------------------------------------------------------- Section 3.3
 _t = sp.Symbol("t", real=True)
@@ -311,9 +395,8 @@ def _gait_121():
 
 
 def _printed_122():
-    e = _data()["(122)"]
-    A, phi = sorted((e["printed"].free_symbols - {_t}), key=str)  # A (amplitude), phi (phase)
-    return sp.ImmutableMatrix(e["printed"].subs({A: 40, phi: 25}))
+    """(122) as printed: the rates 40 cos t and -40 cos(t + 25) of the gait (121)."""
+    return _col(40 * sp.cos(_t), -40 * sp.cos(_t + 25))
 
 
 _add("(122)", "3.3",

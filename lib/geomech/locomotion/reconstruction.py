@@ -1,0 +1,542 @@
+r"""Reconstruction of the motion of a kinematic snake along a gait (paper eqs. (37), (119)).
+
+Along a gait ``t -> alpha(t)`` the body velocity is ``xi(t) = A(alpha(t)) alpha_dot(t)``, a
+known function of time (the connection does not depend on ``g``), and the motion solves
+``g_dot = g hat(xi)``. :func:`simulate` samples ``xi`` at every half step and integrates it
+with RKMK4 (:mod:`geomech.integrators`), so ``g`` stays exactly in SE(2).
+
+The connection ``A = numerator / D`` has a pole where ``D = 0`` (the wheel axles are
+concurrent, :meth:`~geomech.locomotion.snake.KinematicSnake.constraint_determinant`). Along a
+gait that crosses ``D = 0`` with a shape velocity the axles allow, the numerator vanishes too
+and ``xi`` has a finite limit (a removable singularity: the paper's gait crosses the
+diagonal ``alpha_1 = alpha_2`` so); otherwise the motion is infinite. :func:`simulate`
+
+* takes the limit where ``|D|`` is small (Lagrange extrapolation from nearby times),
+* locates every sign change of ``D`` between samples (regula falsi, Illinois variant) and
+  raises if the numerator does not vanish there (a pole),
+* estimates its own error where ``|D|`` is small by step doubling (the RKMK4 solution with
+  twice the step uses the same samples) and raises if a close pass by ``D = 0`` is not
+  resolved, naming the time and the distance,
+* and checks the gait itself: finite real samples in ``|alpha_i| < pi``, ``alpha_dot``
+  consistent with ``alpha`` (Simpson's rule on the samples), and periodicity.
+
+Example:
+    >>> import geomech
+    >>> snake = geomech.KinematicSnake.paper()
+    >>> motion = simulate(snake, geomech.paper_gait("25deg"))
+    >>> [round(float(v), 6) + 0.0 for v in motion.net_displacement()]
+    [0.616242, 0.047612, 0.0]
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from geomech._validate import as_array, is_real_number, require_instance, require_se2
+from geomech.integrators import compose_increments, rkmk4_increments
+from geomech.locomotion.gaits import Gait
+from geomech.locomotion.snake import KinematicSnake
+from geomech.se2 import SE2
+
+__all__ = ["DEFAULT_STEPS_PER_PERIOD", "MAX_SAMPLES", "simulate", "body_velocity_along", "Trajectory"]
+
+#: Default RKMK4 steps per gait period of :func:`simulate` (per 2 pi seconds for a
+#: non-periodic gait).
+DEFAULT_STEPS_PER_PERIOD = 512
+#: The largest number of samples ``2 steps + 1`` one call of :func:`simulate` accepts (about
+#: 1 kB of memory each for a three-link snake).
+MAX_SAMPLES = 2_000_000
+
+# |D| below _NEAR_REL (in units of the length scale): the ratio numerator / D loses digits
+# (relative error ~ 1e-16 / |D|), so xi is taken as the limit along the gait instead.
+_NEAR_REL = 1e-6
+# Relative size of the compatibility residual above which a crossing is a genuine pole.
+_POLE_REL = 1e-8
+# Steps with |D| below _CLOSE_REL (length scale units) are checked by step doubling; the
+# estimated error there must stay below _CLOSE_TOL (relative to the motion's size).
+_CLOSE_REL = 1e-2
+_CLOSE_TOL = 1e-6
+# |D| (length scale units) at the level of rounding: a root of D found to full accuracy.
+_ROUNDING = 8 * np.finfo(float).eps
+# Interpolation nodes (multiples of the node spacing) for the limit at a removable point.
+_NODES = np.array([-4.0, -3.0, -2.0, -1.0, 1.0, 2.0, 3.0, 4.0])
+# Lagrange weights of the value at 0 from those nodes: prod_{m != j} x_m / (x_m - x_j).
+_WEIGHTS = np.array([np.prod([xm / (xm - xj) for xm in _NODES if xm != xj]) for xj in _NODES])
+
+
+class Trajectory:
+    r"""A simulated motion of a kinematic snake along a gait (returned by :func:`simulate`).
+
+    Attributes:
+        t: sample times ``(T,)`` (``T = steps + 1``).
+        g: the body link's poses, ``SE2`` of batch shape ``(T,)``.
+        alpha: shapes ``(T, N - 1)``; ``alpha_dot``: their rates ``(T, N - 1)``.
+        xi: body velocities ``(T, 3)`` of the body link, ``A(alpha) alpha_dot``.
+        theta: the body heading, unwrapped (continuous), ``(T,)``.
+        periods: the number of gait periods simulated (``None`` for a non-periodic gait).
+        steps_per_period: RKMK4 steps per period (``None`` for a non-periodic gait).
+        singular_crossings: times where the gait crossed ``D = 0`` (removable points).
+        snake, gait: what was simulated.
+    """
+
+    def __init__(self, snake, gait, t, g, theta, alpha, alpha_dot, xi, periods, steps_per_period, singular_crossings):
+        self.snake = snake
+        self.gait = gait
+        self.t = t
+        self.g = g
+        self.theta = theta
+        self.alpha = alpha
+        self.alpha_dot = alpha_dot
+        self.xi = xi
+        self.periods = periods
+        self.steps_per_period = steps_per_period
+        self.singular_crossings = singular_crossings
+        self._links = None
+        for arr in (t, theta, alpha, alpha_dot, xi, singular_crossings):
+            arr.setflags(write=False)
+
+    @property
+    def x(self) -> np.ndarray:
+        """``x(t)`` of the body frame, ``(T,)``."""
+        return self.g.translation()[:, 0]
+
+    @property
+    def y(self) -> np.ndarray:
+        """``y(t)`` of the body frame, ``(T,)``."""
+        return self.g.translation()[:, 1]
+
+    @property
+    def link_poses(self) -> SE2:
+        """World poses of all link centres, ``SE2`` of batch shape ``(T, N)``."""
+        if self._links is None:
+            self._links = self.snake.link_poses(self.alpha, self.g)
+        return self._links
+
+    def __len__(self) -> int:
+        return self.t.shape[0]
+
+    def __repr__(self) -> str:
+        return f"Trajectory({len(self)} samples, t in [{self.t[0]:g}, {self.t[-1]:g}], gait {self.gait.name!r})"
+
+    def _cycle_check(self, where: str) -> int:
+        if self.gait.period is None:
+            raise ValueError(f"Trajectory.{where}: the gait ({self.gait.name}) is not periodic; there is no cycle")
+        p = self.periods
+        if p is None or abs(p - round(p)) > 1e-9 or round(p) < 1:
+            raise ValueError(
+                f"Trajectory.{where}: the simulation covers {p!r} periods; simulate a whole number "
+                "of periods (periods=1, 2, ...) to get per-cycle displacements"
+            )
+        n = int(round(p))
+        if (len(self) - 1) % n:
+            raise ValueError(
+                f"Trajectory.{where}: the {len(self) - 1} steps do not split into {n} equal cycles; "
+                "use periods=... with steps_per_period=..."
+            )
+        return n
+
+    def cycle_displacements(self, _where: str = "cycle_displacements") -> np.ndarray:
+        r"""``(x, y, theta)`` of ``g(t_k)^-1 g(t_k + T)`` for each simulated cycle ``k``, shape ``(periods, 3)``.
+
+        ``theta`` is the unwrapped change of heading over the cycle. For a periodic gait
+        every row is the same (the connection is invariant under the group).
+        """
+        n = self._cycle_check(_where)
+        m = (len(self) - 1) // n
+        starts = self.g[np.arange(n) * m]
+        ends = self.g[(np.arange(n) + 1) * m]
+        d = (starts.inverse() @ ends).xy_theta()
+        d[:, 2] = self.theta[(np.arange(n) + 1) * m] - self.theta[np.arange(n) * m]
+        return d
+
+    def net_displacement(self) -> np.ndarray:
+        r"""The net motion over one cycle, ``(x, y, theta)`` of ``g(t0)^-1 g(t0 + T)`` in the
+        body frame at the cycle's start (``theta`` unwrapped), shape ``(3,)``.
+
+        Raises:
+            ValueError: for a non-periodic gait, or if a non-integer number of periods was
+                simulated.
+        """
+        return self.cycle_displacements(_where="net_displacement")[0]
+
+
+# ---------------------------------------------------------------------- the gait's samples
+def _gait_samples(gait: Gait, t: np.ndarray, n_joints: int, where: str, rates: bool = True):
+    """``alpha(t)`` (and ``alpha_dot(t)``) checked: real, finite, the right shape, ``|alpha_i| < pi``."""
+    out = []
+    for name, f in (("alpha", gait.alpha), ("alpha_dot", gait.alpha_dot))[: 2 if rates else 1]:
+        values = f(t)
+        if np.iscomplexobj(values):
+            raise TypeError(f"{where}: argument 'gait' returned a complex {name}(t); expected real radians")
+        values = np.asarray(values, dtype=float)
+        if values.shape != t.shape + (n_joints,):
+            raise ValueError(
+                f"{where}: argument 'gait' returned {name}(t) of shape {values.shape} for t of shape "
+                f"{t.shape}; expected {t.shape + (n_joints,)}"
+            )
+        bad = ~np.all(np.isfinite(values), axis=-1)
+        if bad.any():
+            raise ValueError(f"{where}: argument 'gait' returned a non-finite {name} at t = {t[np.argmax(bad)]:.12g}")
+        out.append(values)
+    folded = np.any(np.abs(out[0]) >= np.pi, axis=-1)
+    if folded.any():
+        k = int(np.argmax(folded))
+        raise ValueError(
+            f"{where}: argument 'gait' leaves the valid shape range |alpha_i| < pi (links folding onto "
+            f"each other) at t = {t[k]:.12g}, alpha = {out[0][k].tolist()}"
+        )
+    return out if rates else out[0]
+
+
+def _check_consistency(gait: Gait, t: np.ndarray, alpha: np.ndarray, alpha_dot: np.ndarray, where: str) -> None:
+    r"""``alpha_dot`` must integrate to ``alpha``: Simpson's rule on the samples (every half step).
+
+    Over each step ``alpha(t_{n+1}) - alpha(t_n)`` is compared with Simpson's rule on
+    ``alpha_dot`` at ``t_n, t_n + h/2, t_{n+1}``. For an exact derivative the mismatch is
+    Simpson's error, far below the trapezoid-minus-Simpson difference (the error estimate of
+    the cruder rule), which is the tolerance; a wrong derivative misses by ``O(1)``.
+    """
+    h = t[2] - t[0]
+    rise = alpha[2::2] - alpha[:-2:2]
+    simpson = h / 6.0 * (alpha_dot[:-2:2] + 4.0 * alpha_dot[1::2] + alpha_dot[2::2])
+    trapezoid = h / 2.0 * (alpha_dot[:-2:2] + alpha_dot[2::2])
+    mismatch = np.abs(rise - simpson).sum()
+    allowed = 10.0 * np.abs(trapezoid - simpson).sum() + 1e-9 * (np.abs(rise).sum() + h * np.abs(alpha_dot).sum())
+    if mismatch > allowed:
+        k = int(np.argmax(np.abs(rise - simpson).sum(axis=-1)))
+        raise ValueError(
+            f"{where}: argument 'gait' has an alpha_dot that is not the derivative of its alpha: over "
+            f"[{t[2 * k]:.6g}, {t[2 * k + 2]:.6g}] alpha changes by {np.round(rise[k], 9).tolist()} but "
+            f"alpha_dot integrates to {np.round(simpson[k], 9).tolist()}"
+        )
+
+
+def _check_periodic(gait: Gait, t0: float, n_joints: int, where: str, a=None) -> None:
+    """A gait declared periodic must return to its shape: ``alpha(t0 + T) = alpha(t0)``.
+
+    ``a``: the samples ``alpha(t0), alpha(t0 + T)`` if already computed.
+    """
+    if a is None:
+        a = _gait_samples(gait, np.array([t0, t0 + gait.period]), n_joints, where, rates=False)
+    drift = float(np.abs(a[1] - a[0]).max())
+    if drift > 1e-9 * (1.0 + float(np.abs(a).max())):
+        raise ValueError(
+            f"{where}: argument 'gait' declares period {gait.period!r} but alpha(t0 + period) - alpha(t0) = "
+            f"{np.round(a[1] - a[0], 12).tolist()} at t0 = {t0!r}; it is not periodic"
+        )
+
+
+# ---------------------------------------------------------------------- xi along the gait
+def _unit_snake(snake: KinematicSnake) -> KinematicSnake:
+    """The same snake measured in units of its length scale (so that nothing over- or underflows)."""
+    return KinematicSnake(snake.link_lengths / snake.length_scale, snake.body_link, snake.wheels)
+
+
+def _ratio(unit: KinematicSnake, gait: Gait, t: np.ndarray, where: str):
+    """``(alpha, alpha_dot, numerator alpha_dot, D, |numerator| |alpha_dot|)`` at times ``t``."""
+    a, ad = _gait_samples(gait, t, unit.n_joints, where)
+    num, det = unit.connection_parts(a)
+    size = np.linalg.norm(num, axis=(-2, -1)) * np.linalg.norm(ad, axis=-1) + 1e-300
+    return a, ad, np.einsum("...ij,...j->...i", num, ad), det, size
+
+
+def _limits(unit, gait, tk: np.ndarray, nk, dk, sk, time_scale: float, where: str) -> np.ndarray:
+    """The limits of ``numerator / D`` along the gait at times ``tk`` where ``D`` is (nearly) zero.
+
+    Lagrange extrapolation of degree 7 from the nodes ``t + j delta`` (``j = +-1..+-4``), where
+    the ratio is well conditioned (``delta`` grows by 4 until every node has ``|D| >= 1e-4``);
+    then the compatibility residual ``|n - D xi|`` decides between a removable point and a pole.
+    """
+    delta = np.full(tk.shape, 1e-3 * time_scale)
+    values = np.empty(tk.shape + (3,))
+    todo = np.ones(tk.shape, dtype=bool)
+    for _ in range(6):
+        nodes = tk[todo, None] + delta[todo, None] * _NODES
+        _, _, n_n, d_n, _ = _ratio(unit, gait, nodes.reshape(-1), where)
+        n_n, d_n = n_n.reshape(nodes.shape + (3,)), d_n.reshape(nodes.shape)
+        done = np.all(np.abs(d_n) >= 100 * _NEAR_REL, axis=-1)
+        rows = np.nonzero(todo)[0]
+        values[rows[done]] = np.einsum("j,kji->ki", _WEIGHTS, n_n[done] / d_n[done][..., None])
+        delta[rows[~done]] *= 4.0
+        todo[rows[done]] = False
+        if not todo.any():
+            break
+    else:
+        raise ValueError(
+            f"{where}: argument 'gait' stays on the singular set D = 0 around t = {tk[todo][0]:.12g} (wheel axles "
+            "concurrent over a whole interval); the motion is not determined by the constraints there"
+        )
+    pole = np.linalg.norm(nk - dk[:, None] * values, axis=-1) > _POLE_REL * sk
+    if pole.any():
+        raise ValueError(
+            f"{where}: argument 'gait' meets the singular set D = 0 near t = {tk[pole][0]:.12g} with a shape velocity "
+            "that the concurrent wheel axles forbid; the body velocity A(alpha) alpha_dot is infinite there"
+        )
+    return values
+
+
+def _xi_samples(unit, gait, t: np.ndarray, time_scale: float, where: str):
+    """``(alpha, alpha_dot, xi, D)`` at times ``t`` (1-D), in units of the length scale."""
+    a, ad, n, det, size = _ratio(unit, gait, t, where)
+    near = np.abs(det) < _NEAR_REL
+    xi = n / np.where(near, 1.0, det)[:, None]
+    if near.any():
+        xi[near] = _limits(unit, gait, t[near], n[near], det[near], size[near], time_scale, where)
+    return a, ad, xi, det
+
+
+def _locate_sign_changes(unit, gait, lo, hi, d_lo, d_hi, time_scale: float, where: str) -> np.ndarray:
+    """Roots of ``D(t)`` in the brackets ``[lo, hi]`` (``d_lo d_hi < 0``), all at once.
+
+    Regula falsi with the Illinois modification (the kept end's value is halved when the
+    same end is kept twice), safeguarded by bisection; a bracket is closed when it is
+    narrower than ``1e-12 time_scale`` (or a few ulps) or ``|D|`` at the new point is at the
+    level of rounding (``D`` is in units of the length scale, of order 1): a handful of
+    evaluations of ``D``.
+    """
+    kept = np.zeros(lo.shape, dtype=int)  # +1: hi was replaced last, -1: lo was
+    for _ in range(100):
+        open_ = hi - lo > np.maximum(1e-12 * time_scale, 4.0 * np.spacing(np.maximum(np.abs(lo), np.abs(hi))))
+        if not open_.any():
+            break
+        with np.errstate(divide="ignore", invalid="ignore"):
+            x = hi - d_hi * (hi - lo) / (d_hi - d_lo)
+        x = np.where((lo < x) & (x < hi), x, 0.5 * (lo + hi))
+        d_x = np.zeros(lo.shape)
+        d_x[open_] = unit.constraint_determinant(_gait_samples(gait, x[open_], unit.n_joints, where, rates=False))
+        on = open_ & (np.abs(d_x) <= _ROUNDING)  # D is zero to rounding: x is the root
+        left = open_ & ~on & ((d_x > 0) == (d_hi > 0))  # the root is in [lo, x]
+        right = open_ & ~on & ~left
+        d_lo = np.where(left & (kept == 1), 0.5 * d_lo, d_lo)
+        d_hi = np.where(right & (kept == -1), 0.5 * d_hi, d_hi)
+        hi, d_hi = np.where(left | on, x, hi), np.where(left, d_x, d_hi)
+        lo, d_lo = np.where(right | on, x, lo), np.where(right, d_x, d_lo)
+        kept = np.where(left, 1, np.where(right, -1, kept))
+    return 0.5 * (lo + hi)
+
+
+def _crossings(unit, gait, t: np.ndarray, det: np.ndarray, time_scale: float, where: str) -> np.ndarray:
+    """Times where ``D`` changes sign between samples; raise where the crossing is a pole.
+
+    A sample on ``D = 0`` (to rounding) is a root already checked by :func:`_limits`; a sign
+    change between samples is located and its numerator checked here.
+    """
+    s = np.where(np.abs(det) <= _ROUNDING, 0.0, np.sign(det))
+    between = np.nonzero(s[:-1] * s[1:] < 0)[0]
+    on = np.nonzero((s[1:-1] == 0) & (s[:-2] * s[2:] < 0))[0] + 1
+    located = _locate_sign_changes(unit, gait, t[between], t[between + 1], det[between], det[between + 1],
+                                   time_scale, where)
+    if located.size:
+        a, ad, n, _, size = _ratio(unit, gait, located, where)
+        ratio = np.linalg.norm(n, axis=-1) / size
+        if np.any(ratio > _POLE_REL):
+            k = int(np.argmax(ratio))
+            raise ValueError(
+                f"{where}: argument 'gait' crosses the singular set D = 0 at t = {located[k]:.12g}, alpha = "
+                f"{np.round(a[k], 12).tolist()} with alpha_dot = {np.round(ad[k], 12).tolist()}, which the "
+                "concurrent wheel axles forbid; the body velocity A(alpha) alpha_dot is infinite there (a pole, "
+                "not a removable singularity)"
+            )
+    return np.sort(np.concatenate([located, t[on]]))
+
+
+def _check_close_passes(t, xi, det, om, where: str) -> None:
+    r"""Step doubling where ``|D|`` is small: raise if a close pass by ``D = 0`` is not resolved.
+
+    RKMK4's increment is, to first order, Simpson's rule on ``xi``. Over each pair of steps
+    (samples ``t_{4j} .. t_{4j+4}`` at half-step spacing) the two Simpson steps and the one
+    Simpson step of twice the length differ by about 15 times the error of the two; where
+    ``|D|`` is small the body velocity can change faster than the steps resolve, and this
+    difference shows it.
+    """
+    pairs = om.shape[0] // 2
+    if pairs == 0:
+        return
+    window = np.abs(det[: 4 * pairs + 1])
+    close = np.minimum(window[:-1].reshape(pairs, 4).min(axis=-1), window[4::4]) < _CLOSE_REL
+    if not close.any():
+        return
+    j = np.nonzero(close)[0]
+    h = t[2] - t[0]
+    x0, x1, x2, x3, x4 = (xi[4 * j + k] for k in range(5))
+    two_steps = h / 6.0 * (x0 + 4.0 * x1 + 2.0 * x2 + 4.0 * x3 + x4)
+    one_step = 2.0 * h / 6.0 * (x0 + 4.0 * x2 + x4)
+    error = np.linalg.norm(two_steps - one_step, axis=-1) / 15.0
+    if error.sum() > _CLOSE_TOL * (1.0 + np.abs(om).sum()):
+        k = j[int(np.argmax(error))]
+        near = slice(4 * k, 4 * k + 5)
+        raise ValueError(
+            f"{where}: argument 'gait' passes close to the singular set D = 0 near t = "
+            f"{t[near][np.argmin(np.abs(det[near]))]:.12g} (|D| = {np.abs(det[near]).min():.3g} "
+            f"length scales) faster than the steps resolve: estimated error {error.sum():.3g}; "
+            "use more steps_per_period (or steps), or a gait that stays farther from D = 0"
+        )
+
+
+def body_velocity_along(snake: KinematicSnake, gait: Gait, t) -> np.ndarray:
+    r"""The body velocity ``xi(t) = A(alpha(t)) alpha_dot(t)`` along a gait, singular crossings resolved.
+
+    Where ``D`` is (nearly) zero, ``xi`` is the limit along the gait; between consecutive
+    times of ``t`` every sign change of ``D`` is located and refused if it is a pole.
+
+    Args:
+        snake: a snake with a connection (three wheels).
+        gait: a gait with ``n_shape = N - 1``.
+        t: increasing times ``(K,)``.
+
+    Returns:
+        ``(K, 3)``.
+
+    Example:
+        >>> import geomech
+        >>> xi = body_velocity_along(geomech.KinematicSnake.paper(), geomech.paper_gait(), [0.0, 1.0])
+        >>> xi.shape
+        (2, 3)
+    """
+    where = "body_velocity_along"
+    _check_model(snake, gait, where)
+    tt = as_array(t, "t", where=where)
+    if tt.ndim != 1 or np.any(np.diff(tt) <= 0):
+        raise ValueError(f"{where}: argument 't' must be a 1-D array of increasing times, got shape {tt.shape}")
+    unit = _unit_snake(snake)
+    time_scale = gait.period if gait.period is not None else 1.0
+    _, _, xi, det = _xi_samples(unit, gait, tt, time_scale, where)
+    _crossings(unit, gait, tt, det, time_scale, where)
+    return xi * np.array([snake.length_scale, snake.length_scale, 1.0])
+
+
+# ---------------------------------------------------------------------- simulate
+def _check_model(snake, gait, where: str) -> None:
+    require_instance(snake, KinematicSnake, "snake", where=where)
+    if not snake.has_connection:
+        snake.connection_parts(np.zeros(snake.n_joints))  # raises with the explanation
+    require_instance(gait, Gait, "gait", where=where)
+    if gait.n_shape != snake.n_joints:
+        raise ValueError(
+            f"{where}: argument 'gait' has {gait.n_shape} shape variable(s), but this {snake.n_links}-link "
+            f"snake has {snake.n_joints} joints"
+        )
+    period = gait.period
+    if period is not None and (not is_real_number(period) or not math.isfinite(period) or period <= 0):
+        raise ValueError(f"{where}: argument 'gait' has period {period!r}; expected a positive finite number or None")
+
+
+def _positive_int(value, name: str, where: str) -> int:
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 1:
+        raise ValueError(f"{where}: argument {name!r} must be a positive integer, got {value!r}")
+    return int(value)
+
+
+def _positive_number(value, name: str, where: str) -> float:
+    if not is_real_number(value) or not math.isfinite(value) or value <= 0:
+        raise ValueError(f"{where}: argument {name!r} must be a positive number, got {value!r}")
+    return float(value)
+
+
+def _time_grid(gait, periods, steps_per_period, t0, duration, steps, where: str):
+    """Validate the request: ``(t0, duration, steps, periods or None, time scale)``."""
+    if not is_real_number(t0) or not math.isfinite(t0):
+        raise ValueError(f"{where}: argument 't0' must be a finite number, got {t0!r}")
+    steps_per_period = _positive_int(DEFAULT_STEPS_PER_PERIOD if steps_per_period is None else steps_per_period,
+                                     "steps_per_period", where)
+    period = gait.period
+    if duration is not None:
+        duration = _positive_number(duration, "duration", where)
+        steps = _positive_int(max(1, math.ceil(steps_per_period * min(duration / (2 * math.pi), 1e18)))
+                              if steps is None else steps, "steps", where)
+        n_periods = None if period is None else duration / period
+    else:
+        if steps is not None:
+            raise ValueError(f"{where}: argument 'steps' needs 'duration'; with periods use 'steps_per_period'")
+        if period is None:
+            raise ValueError(f"{where}: argument 'gait' ({gait.name}) is not periodic; pass duration=... (and steps=...)")
+        n_periods = _positive_number(periods, "periods", where)
+        duration = n_periods * period
+        steps = max(1, round(min(n_periods * steps_per_period, 1e18)))
+    if 2 * steps + 1 > MAX_SAMPLES:
+        raise ValueError(
+            f"{where}: the request needs {steps} steps ({2 * steps + 1} samples of the gait, about "
+            f"{(2 * steps + 1) * 1e-6:.3g} GB), more than the {MAX_SAMPLES} samples one call accepts; "
+            "simulate fewer periods or fewer steps, or continue from the last pose with g0=..."
+        )
+    if period is not None and abs(t0) >= period:
+        t0 = math.fmod(t0, period)  # exact: the same phase of a periodic gait, without the lost digits
+    h = duration / steps
+    if np.spacing(abs(t0) + duration) > 1e-10 * h:
+        raise ValueError(
+            f"{where}: argument 't0' = {t0:.6g} is so large that consecutive floats near it are "
+            f"{np.spacing(abs(t0) + duration):.3g} apart, not far below the step {h:.3g}; shift the gait's time origin"
+        )
+    return t0, duration, steps, n_periods, steps_per_period
+
+
+def simulate(snake: KinematicSnake, gait: Gait, periods=1, steps_per_period: int | None = None,
+             g0: SE2 | None = None, *, t0: float = 0.0, duration: float | None = None,
+             steps: int | None = None) -> Trajectory:
+    r"""Reconstruct the motion ``g(t)`` of the body frame along a gait.
+
+    Solves ``g_dot = g hat(xi)``, ``xi = A(alpha(t)) alpha_dot(t)`` (paper eqs. (37), (119))
+    with RKMK4 (:mod:`geomech.integrators`), the body velocity sampled at every half step.
+    Where ``|D|`` is small ``xi`` is the limit along the gait; sign changes of ``D`` between
+    samples are located by regula falsi (Illinois variant) and refused if they are poles; a
+    close pass by ``D = 0`` that the steps do not resolve (step-doubling error estimate
+    above 1e-6 of the motion) is refused, naming the time and the distance. A gait that
+    touches ``D = 0`` tangentially between two samples is found only through that estimate.
+    The gait is checked at the samples: real, finite, ``|alpha_i| < pi``, ``alpha_dot``
+    consistent with ``alpha`` (Simpson's rule), and ``alpha(t0 + period) = alpha(t0)``.
+    For a periodic gait ``t0`` is reduced modulo the period (the same phase, exactly), so
+    ``Trajectory.t`` starts at ``fmod(t0, period)``.
+
+    Args:
+        snake: a :class:`~geomech.locomotion.snake.KinematicSnake` with three wheels.
+        gait: a :class:`geomech.locomotion.gaits.Gait` with ``n_shape = N - 1``.
+        periods: number of gait periods to simulate (needs ``gait.period``); may be
+            fractional, but :meth:`Trajectory.net_displacement` then refuses.
+        steps_per_period: RKMK4 steps per period (default ``DEFAULT_STEPS_PER_PERIOD`` = 512,
+            final-pose error ~1e-12 for the paper's gait).
+        g0: the body frame's initial pose (identity by default).
+        t0: start time.
+        duration: simulate ``[t0, t0 + duration]`` instead of whole periods (required for a
+            non-periodic gait).
+        steps: number of steps when ``duration`` is given (default ``steps_per_period`` per
+            ``2 pi`` seconds).
+
+    Returns:
+        a :class:`Trajectory`.
+
+    Raises:
+        TypeError: a snake, gait or ``g0`` of the wrong type, or a gait returning complex values.
+        ValueError: a gait leaving ``|alpha_i| < pi``, crossing ``D = 0`` at a pole, running
+            along ``D = 0`` or passing it unresolved, an inconsistent or non-periodic gait,
+            a request of more than ``MAX_SAMPLES`` samples, or bad numbers.
+    """
+    where = "simulate"
+    _check_model(snake, gait, where)
+    g0 = SE2.identity() if g0 is None else require_se2(g0, "g0", where=where)
+    if g0.batch_shape != ():
+        raise ValueError(f"{where}: argument 'g0' must be a single SE2 (batch shape ()), got {g0.batch_shape}")
+    t0, duration, steps, n_periods, steps_per_period = _time_grid(
+        gait, periods, steps_per_period, t0, duration, steps, where)
+    h = duration / steps
+    t_all = t0 + 0.5 * h * np.arange(2 * steps + 1)  # nodes at even, midpoints at odd indices
+    unit = _unit_snake(snake)
+    time_scale = gait.period if gait.period is not None else 1.0
+    alpha, alpha_dot, xi, det = _xi_samples(unit, gait, t_all, time_scale, where)
+    _check_consistency(gait, t_all, alpha, alpha_dot, where)
+    if gait.period is not None:
+        one_period = 2 * steps_per_period  # the sample index of t0 + period, if simulated
+        known = alpha[[0, one_period]] if duration >= gait.period and one_period < alpha.shape[0] else None
+        if known is not None and t_all[one_period] != t0 + gait.period:
+            known = None
+        _check_periodic(gait, t0, snake.n_joints, where, known)
+    crossings = _crossings(unit, gait, t_all, det, time_scale, where)
+    om = rkmk4_increments(xi[0:-1:2], xi[1::2], xi[2::2], h)
+    _check_close_passes(t_all, xi, det, om, where)
+    scale = np.array([snake.length_scale, snake.length_scale, 1.0])
+    g, theta = compose_increments(g0, om * scale)
+    return Trajectory(snake=snake, gait=gait, t=t_all[0::2], g=g, theta=theta, alpha=alpha[0::2],
+                      alpha_dot=alpha_dot[0::2], xi=xi[0::2] * scale, periods=n_periods,
+                      steps_per_period=steps_per_period if gait.period is not None else None,
+                      singular_crossings=crossings)
