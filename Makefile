@@ -85,7 +85,7 @@ book-stored: setup
 	$(VENV)/bin/jupyter-book build . -W -n --keep-going --config $(STORED_CONFIG) $(BOOK_FLAGS)
 
 test: setup book-stored
-	$(PY) -m pytest tests book lib/geomech --nbval --doctest-modules -p no:cacheprovider
+	$(PY) -m pytest tests book lib/geomech lib/geomech_book --nbval --doctest-modules -p no:cacheprovider
 
 # The standalone snake explorer (book/app/snake_explorer.ipynb) served by Voila on
 # 127.0.0.1, with the app's own template (book/app/share: no CDN links).

@@ -85,7 +85,10 @@ def _half_cot_half(half):
 
 
 class SE2:
-    r"""An element (or a batch of elements) of SE(2), stored as ``(cos theta, sin theta, x, y)``.
+    r"""An element (or a batch of elements) of SE(2), stored as the complex pair ``(r, t)``.
+
+    ``r = cos theta + i sin theta`` and ``t = x + i y`` (see the module docstring); the same
+    memory read as floats is :attr:`parameters`, ``(cos theta, sin theta, x, y)``.
 
     Instances are immutable, also after ``pickle``, ``copy.deepcopy`` or a trip through a
     process pool. Construct them with :meth:`identity`, :meth:`from_xy_theta`,
@@ -259,12 +262,12 @@ class SE2:
             array([0.63661977, 0.63661977, 1.57079633])
         """
         xi = as_array(xi, "xi", (3,), where="SE2.exp")
-        half = 0.5 * xi[..., 2]
-        rotor_half = np.exp(1j * half)  # e^{i h} = cos h + i sin h
+        i_half = 0.5j * xi[..., 2]  # i h, with h = omega / 2
+        rotor_half = np.exp(i_half)  # e^{i h} = cos h + i sin h
         v = _as_complex_pairs(xi[..., :2])[..., 0]  # v_x + i v_y
         z = np.empty(xi.shape[:-1] + (2,), np.complex128)
         z[..., 0] = rotor_half * rotor_half  # r = e^{i omega}
-        z[..., 1] = _sin_over(half, rotor_half.imag) * rotor_half * v  # t = (sin(h)/h) e^{i h} v
+        np.multiply(_sin_over(i_half.imag, rotor_half.imag) * rotor_half, v, out=z[..., 1])  # t = (sin(h)/h) e^{i h} v
         return _wrap(z)
 
     @classmethod

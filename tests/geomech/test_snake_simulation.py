@@ -274,7 +274,7 @@ def test_bad_simulation_input():
         PAPER.simulate(geomech.FourierGait(np.zeros((3, 3)), period=1.0))
     with pytest.raises(TypeError, match=r"'gait' must be a Gait"):
         PAPER.simulate(lambda t: t)
-    with pytest.raises(ValueError, match=r"'steps_per_period' must be a positive integer"):
+    with pytest.raises(ValueError, match=r"'steps_per_period' must be an integer >= 1"):
         PAPER.simulate(geomech.paper_gait(), steps_per_period=0)
     with pytest.raises(ValueError, match=r"'periods' must be a positive number"):
         PAPER.simulate(geomech.paper_gait(), periods=-1)

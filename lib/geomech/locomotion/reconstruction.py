@@ -30,11 +30,19 @@ Example:
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
 
-from geomech._validate import as_array, is_real_number, require_instance, require_se2
+from geomech._validate import (
+    as_array,
+    is_real_number,
+    positive_integer,
+    positive_number,
+    require_instance,
+    require_se2,
+)
 from geomech.integrators import compose_increments, rkmk4_increments
 from geomech.locomotion.gaits import Gait
 from geomech.locomotion.snake import KinematicSnake
@@ -66,6 +74,7 @@ _NODES = np.array([-4.0, -3.0, -2.0, -1.0, 1.0, 2.0, 3.0, 4.0])
 _WEIGHTS = np.array([np.prod([xm / (xm - xj) for xm in _NODES if xm != xj]) for xj in _NODES])
 
 
+@dataclasses.dataclass(eq=False, repr=False)
 class Trajectory:
     r"""A simulated motion of a kinematic snake along a gait (returned by :func:`simulate`).
 
@@ -81,20 +90,21 @@ class Trajectory:
         snake, gait: what was simulated.
     """
 
-    def __init__(self, snake, gait, t, g, theta, alpha, alpha_dot, xi, periods, steps_per_period, singular_crossings):
-        self.snake = snake
-        self.gait = gait
-        self.t = t
-        self.g = g
-        self.theta = theta
-        self.alpha = alpha
-        self.alpha_dot = alpha_dot
-        self.xi = xi
-        self.periods = periods
-        self.steps_per_period = steps_per_period
-        self.singular_crossings = singular_crossings
-        self._links = None
-        for arr in (t, theta, alpha, alpha_dot, xi, singular_crossings):
+    snake: object
+    gait: object
+    t: np.ndarray
+    g: SE2
+    theta: np.ndarray
+    alpha: np.ndarray
+    alpha_dot: np.ndarray
+    xi: np.ndarray
+    periods: object
+    steps_per_period: object
+    singular_crossings: np.ndarray
+    _links: object = dataclasses.field(default=None, init=False, repr=False)
+
+    def __post_init__(self):
+        for arr in (self.t, self.theta, self.alpha, self.alpha_dot, self.xi, self.singular_crossings):
             arr.setflags(write=False)
 
     @property
@@ -423,36 +433,26 @@ def _check_model(snake, gait, where: str) -> None:
         raise ValueError(f"{where}: argument 'gait' has period {period!r}; expected a positive finite number or None")
 
 
-def _positive_int(value, name: str, where: str) -> int:
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 1:
-        raise ValueError(f"{where}: argument {name!r} must be a positive integer, got {value!r}")
-    return int(value)
-
-
-def _positive_number(value, name: str, where: str) -> float:
-    if not is_real_number(value) or not math.isfinite(value) or value <= 0:
-        raise ValueError(f"{where}: argument {name!r} must be a positive number, got {value!r}")
-    return float(value)
-
-
 def _time_grid(gait, periods, steps_per_period, t0, duration, steps, where: str):
     """Validate the request: ``(t0, duration, steps, periods or None, time scale)``."""
     if not is_real_number(t0) or not math.isfinite(t0):
         raise ValueError(f"{where}: argument 't0' must be a finite number, got {t0!r}")
-    steps_per_period = _positive_int(DEFAULT_STEPS_PER_PERIOD if steps_per_period is None else steps_per_period,
-                                     "steps_per_period", where)
+    steps_per_period = positive_integer(
+        DEFAULT_STEPS_PER_PERIOD if steps_per_period is None else steps_per_period, "steps_per_period", where=where
+    )
     period = gait.period
     if duration is not None:
-        duration = _positive_number(duration, "duration", where)
-        steps = _positive_int(max(1, math.ceil(steps_per_period * min(duration / (2 * math.pi), 1e18)))
-                              if steps is None else steps, "steps", where)
+        duration = positive_number(duration, "duration", where=where)
+        if steps is None:
+            steps = max(1, math.ceil(steps_per_period * min(duration / (2 * math.pi), 1e18)))
+        steps = positive_integer(steps, "steps", where=where)
         n_periods = None if period is None else duration / period
     else:
         if steps is not None:
             raise ValueError(f"{where}: argument 'steps' needs 'duration'; with periods use 'steps_per_period'")
         if period is None:
             raise ValueError(f"{where}: argument 'gait' ({gait.name}) is not periodic; pass duration=... (and steps=...)")
-        n_periods = _positive_number(periods, "periods", where)
+        n_periods = positive_number(periods, "periods", where=where)
         duration = n_periods * period
         steps = max(1, round(min(n_periods * steps_per_period, 1e18)))
     if 2 * steps + 1 > MAX_SAMPLES:
