@@ -130,10 +130,11 @@ sphinx:
     napoleon_numpy_docstring: false
     napoleon_use_rtype: false
     add_module_names: false
-    # sympy's classes appear in dataclass field types but sympy ships no inventory here
-    # (the build is offline): do not ask for cross-reference targets that cannot exist.
+    # sympy's and numpy's classes appear in dataclass field types, but neither ships an
+    # inventory here (the build is offline): do not ask for targets that cannot exist.
     nitpick_ignore_regex:
       - ["py:class", "sympy\\..*"]
+      - ["py:class", "numpy\\..*"]
     # _vendor/ (created by scripts/vendor_js.py, gitignored) is copied into
     # _build/html/_static/.  Never create a root _static/ folder: Jupyter Book
     # would inject every .js/.css found there into every page.

@@ -202,7 +202,7 @@ def require_instance(value, cls, name: str, *, where: str = ""):
 
 
 def require_se2(value, name: str, *, where: str = ""):
-    """Return ``value`` if it is an :class:`geomech.SE2`; otherwise raise ``TypeError`` naming it."""
+    """Return ``value`` if it is an :class:`geomech.se2.SE2`; otherwise raise ``TypeError`` naming it."""
     from geomech.se2 import SE2  # se2 imports this module
 
     return require_instance(value, SE2, name, where=where)

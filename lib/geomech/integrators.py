@@ -7,7 +7,7 @@ solution is ``g(t) = g(t0) exp(Omega(t))`` locally, where ``Omega`` solves
 
     Omega_dot = dexpinv_{-Omega}(xi) = xi + 1/2 [Omega, xi] + 1/12 [Omega, [Omega, xi]] + ...
 
-(the left-trivialised ``dexp^-1``; ``[., .]`` is :func:`geomech.bracket`). Integrating this
+(the left-trivialised ``dexp^-1``; ``[., .]`` is :func:`geomech.se2.bracket`). Integrating this
 algebra ODE with a Runge-Kutta method and mapping back with the exact ``SE2.exp`` at each
 step is the Runge-Kutta-Munthe-Kaas (RKMK) method; with the classical RK4 tableau and the
 ``dexp^-1`` series kept through the double commutator it has order 4. Every iterate stays
