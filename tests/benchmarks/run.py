@@ -26,9 +26,6 @@ import tempfile
 import time
 from pathlib import Path
 
-os.environ.setdefault("MPLBACKEND", "Agg")
-os.environ.setdefault("GEOMSTATS_BACKEND", "numpy")
-
 import numpy as np  # noqa: E402
 
 HERE = Path(__file__).resolve().parent
@@ -447,4 +444,8 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
+    # only when run as a script: pytest imports this module for its doctests, and the
+    # notebooks it runs later must keep the inline backend
+    os.environ.setdefault("MPLBACKEND", "Agg")
+    os.environ.setdefault("GEOMSTATS_BACKEND", "numpy")
     main()

@@ -53,6 +53,8 @@ NOTEBOOKS = os.environ.get("GEOMECH_LIVE_NOTEBOOKS", "").replace(",", " ").split
 WITHOUT_WIDGETS = {
     "book/appendix_errata.ipynb": "generated errata tables",
     "book/computational_notes.ipynb": "benchmark tables generated from book/_generated/benchmarks.json",
+    # its loops are explored with the gaits chapter's SnakeGaitExplorer, one chapter on
+    "book/nonholonomy.ipynb": "worked examples and a figure; the loop explorer is the next chapter's",
 }
 
 from chromium import LOCAL_HOSTS, LOCAL_SCHEMES  # noqa: E402  (tests/chromium.py; the browser fixture: tests/conftest.py)
