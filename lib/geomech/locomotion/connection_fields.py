@@ -52,7 +52,7 @@ import math
 
 import numpy as np
 
-from geomech._validate import as_array, is_real_number, positive_integer, positive_number
+from geomech._validate import as_array, is_real_number, positive_integer, positive_number, require_instance
 from geomech.locomotion.gaits import Gait
 from geomech.se2 import bracket
 from geomech.locomotion.reconstruction import Trajectory
@@ -112,8 +112,7 @@ def component_index(component) -> int:
 
 
 def _check_snake(snake, where: str) -> KinematicSnake:
-    if not isinstance(snake, KinematicSnake):
-        raise TypeError(f"{where}: argument 'snake' must be a KinematicSnake, got {type(snake).__name__}")
+    require_instance(snake, KinematicSnake, "snake", where=where)
     if snake.n_joints != 2:
         raise ValueError(
             f"{where}: argument 'snake' has {snake.n_joints} joints; connection vector fields on a "
@@ -124,10 +123,11 @@ def _check_snake(snake, where: str) -> KinematicSnake:
     return snake
 
 
-def _check_gait(gait, where: str, periodic: bool = True, n_shape: int = 2) -> Gait:
+def _check_gait(gait, where: str, periodic: bool = True, n_shape: int | None = 2) -> Gait:
+    """A ``Gait`` with ``n_shape`` shape variables (``None``: any), periodic if ``periodic``."""
     if not isinstance(gait, Gait):
         raise TypeError(f"{where}: argument 'gait' must be a geomech Gait, got {type(gait).__name__}")
-    if gait.n_shape != n_shape:
+    if n_shape is not None and gait.n_shape != n_shape:
         raise ValueError(f"{where}: argument 'gait' must have {n_shape} shape variables, got {gait.n_shape}")
     if periodic and gait.period is None:
         raise ValueError(f"{where}: argument 'gait' ({gait.name}) must be periodic (a closed loop in shape space)")
@@ -377,10 +377,7 @@ def gait_points(gait: Gait, n: int = 5, t0: float = 0.0) -> tuple[np.ndarray, np
         (array([0. , 0.5, 1. , 1.5, 2. ]), True)
     """
     where = "gait_points"
-    if not isinstance(gait, Gait):
-        raise TypeError(f"{where}: argument 'gait' must be a geomech Gait, got {type(gait).__name__}")
-    if gait.period is None:
-        raise ValueError(f"{where}: argument 'gait' ({gait.name}) must be periodic")
+    _check_gait(gait, where, n_shape=None)
     n = positive_integer(n, "n", minimum=2, where=where)
     if not is_real_number(t0) or not math.isfinite(t0):
         raise ValueError(f"{where}: argument 't0' must be a finite number, got {t0!r}")
@@ -391,10 +388,7 @@ def gait_points(gait: Gait, n: int = 5, t0: float = 0.0) -> tuple[np.ndarray, np
 def gait_curve(gait: Gait, samples: int = 256, t0: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
     """``samples + 1`` points of one period of the gait, closed (first = last shape): ``(t, alpha)``."""
     where = "gait_curve"
-    if not isinstance(gait, Gait):
-        raise TypeError(f"{where}: argument 'gait' must be a geomech Gait, got {type(gait).__name__}")
-    if gait.period is None:
-        raise ValueError(f"{where}: argument 'gait' ({gait.name}) must be periodic")
+    _check_gait(gait, where, n_shape=None)
     if not is_real_number(t0) or not math.isfinite(t0):
         raise ValueError(f"{where}: argument 't0' must be a finite number, got {t0!r}")
     samples = positive_integer(samples, "samples", minimum=3, where=where)

@@ -6,6 +6,8 @@ import textwrap
 
 import numpy as np
 
+from geomech._validate import require_instance
+
 from geomech_book.figures.snake_frames import SnakeArtist
 from geomech_book.plotting import OKABE_ITO, new_axes
 from geomech.locomotion.snake import KinematicSnake
@@ -58,8 +60,8 @@ class SnakeVelocityExplorer(Explorer):
     ARROW_TIME = 2.0
 
     def __init__(self, snake: KinematicSnake | None = None, **defaults):
-        if snake is not None and not isinstance(snake, KinematicSnake):
-            raise TypeError(f"SnakeVelocityExplorer: argument 'snake' must be a KinematicSnake, got {type(snake).__name__}")
+        if snake is not None:
+            require_instance(snake, KinematicSnake, "snake", where="SnakeVelocityExplorer")
         self.snake = KinematicSnake.paper() if snake is None else snake
         if self.snake.n_joints != 2 or not self.snake.has_connection:
             raise ValueError("SnakeVelocityExplorer: argument 'snake' must have three links and three wheels")

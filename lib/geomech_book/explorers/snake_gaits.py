@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from geomech._validate import require_instance
+
 from geomech.locomotion import connection_fields
 from geomech_book.figures.snake_gaits import (
     ARROW_COLOR,
@@ -62,8 +64,8 @@ class SnakeGaitExplorer(ChoiceMixin, Explorer):
     GRID = 25
 
     def __init__(self, snake: KinematicSnake | None = None, **defaults):
-        if snake is not None and not isinstance(snake, KinematicSnake):
-            raise TypeError(f"SnakeGaitExplorer: argument 'snake' must be a KinematicSnake, got {type(snake).__name__}")
+        if snake is not None:
+            require_instance(snake, KinematicSnake, "snake", where="SnakeGaitExplorer")
         self.snake = KinematicSnake.paper() if snake is None else snake
         self._grid = connection_fields.shape_grid(np.radians(self.LIMIT_DEG), self.GRID)
         self._fields = {name: connection_fields.connection_field(self.snake, self._grid, name) for name in connection_fields.COMPONENTS}
