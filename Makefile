@@ -1,7 +1,8 @@
 # Build and test pipeline of the book.  See README.md.
 #
 #   make book       set up, build the book (warnings are errors), print the page to open
-#   make test       set up, build the book, run unit tests + notebooks (nbval) + browser check
+#   make test       set up, build the book, run unit tests + notebooks (nbval) + browser check,
+#                   on every core (TEST_JOBS=auto; TEST_JOBS=0 for one process)
 #   make app        set up, serve the snake explorer app with Voila on 127.0.0.1:8866
 #   make lab        set up, start JupyterLab on book/
 #   make notebooks  set up, re-execute every book/*.ipynb in place (outputs + widget state)
@@ -65,8 +66,33 @@ $(CHROMIUM):
 	$(SUDO) apt-get update
 	DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y chromium chromium-driver
 
+# `make book` executes every chapter afresh, as _config.yml asks (execute_notebooks: force),
+# but on every core: before a build that reads every page (the first into _build/, the first
+# after `make book-stored`, or BOOK_FLAGS=--all) jupyter-cache's local-parallel executor runs
+# the chapters side by side (one process per core) into an emptied cache, and the build takes
+# their outputs from it (a copy of _config.yml with execute_notebooks: cache). Sphinx's own
+# parallel read (-j) cannot do this: jupyter-book's command line has no -j, and sphinx-proof's
+# domain cannot merge parallel reads. The cache is emptied before every build, so no output
+# is ever reused: a page that an incremental build re-reads is executed by the build itself,
+# as before. A chapter that fails here is run again by the build, which reports its error.
+BOOK_CONFIG   := _build/_config.executed.yml
+BOOK_CACHE    := _build/.jupyter_cache
+# present while _build/.doctrees holds the environment of a `make book` build
+BOOK_ENV_MARK := _build/.make-book-environment
+
 book: setup
-	$(VENV)/bin/jupyter-book build . -W -n --keep-going $(BOOK_FLAGS)
+	mkdir -p _build
+	sed -e 's/^  execute_notebooks: force$$/  execute_notebooks: cache/' \
+	    -e 's|^    book_pages: book/_ext$$|    book_pages: ../book/_ext|' _config.yml > $(BOOK_CONFIG)
+	grep -q '^  execute_notebooks: cache$$' $(BOOK_CONFIG)
+	grep -q '^    book_pages: ../book/_ext$$' $(BOOK_CONFIG)
+	rm -rf $(BOOK_CACHE)
+	if [ ! -e $(BOOK_ENV_MARK) ] || [[ " $(BOOK_FLAGS) " == *" --all "* ]]; then \
+	    printf 'y\n' | $(VENV)/bin/jcache notebook -p $(BOOK_CACHE) add $(NOTEBOOKS) > /dev/null; \
+	    $(VENV)/bin/jcache project -p $(BOOK_CACHE) execute --executor local-parallel --timeout 600; \
+	fi
+	touch $(BOOK_ENV_MARK)
+	$(VENV)/bin/jupyter-book build . -W -n --keep-going --config $(BOOK_CONFIG) $(BOOK_FLAGS)
 	@echo
 	@echo "Open the book: $(abspath $(HTML_INDEX))"
 
@@ -78,14 +104,22 @@ STORED_CONFIG := _build/_config.stored-outputs.yml
 
 book-stored: setup
 	mkdir -p _build
+	rm -f $(BOOK_ENV_MARK)
 	sed -e 's/^  execute_notebooks: force$$/  execute_notebooks: "off"/' \
 	    -e 's|^    book_pages: book/_ext$$|    book_pages: ../book/_ext|' _config.yml > $(STORED_CONFIG)
 	grep -q '^  execute_notebooks: "off"$$' $(STORED_CONFIG)
 	grep -q '^    book_pages: ../book/_ext$$' $(STORED_CONFIG)
 	$(VENV)/bin/jupyter-book build . -W -n --keep-going --config $(STORED_CONFIG) $(BOOK_FLAGS)
 
+# One pytest run spread over the cores by pytest-xdist: -n $(TEST_JOBS) workers (auto: one per
+# core; `make test TEST_JOBS=0` runs everything in this one process), --dist loadgroup with the
+# work units of tests/conftest.py (each notebook's cells together in one kernel, every other test
+# on its own). --durations lists the slowest tests at the end, to see where the time goes.
+TEST_JOBS ?= auto
+
 test: setup book-stored
-	$(PY) -m pytest tests book lib/geomech lib/geomech_book --nbval --doctest-modules -p no:cacheprovider
+	$(PY) -m pytest tests book lib/geomech lib/geomech_book --nbval --doctest-modules -p no:cacheprovider \
+	    -n $(TEST_JOBS) --dist loadgroup --durations=25
 
 # The standalone snake explorer (book/app/snake_explorer.ipynb) served by Voila on
 # 127.0.0.1, with the app's own template (book/app/share: no CDN links).

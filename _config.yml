@@ -26,7 +26,11 @@ exclude_patterns:
 
 execute:
   # Every notebook is re-executed on every build, so the published book always
-  # shows what the current `geomech` library computes.
+  # shows what the current `geomech` library computes.  `make book` does the same
+  # on every core: it executes the notebooks side by side into an emptied
+  # jupyter-cache and builds from that cache (a copy of this file with
+  # `execute_notebooks: cache`; see the Makefile); `make book-stored` builds
+  # from the stored outputs (`"off"`).  Both rewrite the line below: keep it as is.
   execute_notebooks: force
   timeout: 600
   allow_errors: false

@@ -20,17 +20,20 @@ parts:
       - file: book/nonholonomy
       - file: book/snake_gaits
       - file: book/snake_motion
+      - file: book/beyond_paper
   - caption: Reference
     chapters:
+      - file: book/using_geomech
       - file: book/notation
       - file: book/api/index
         sections:
           - file: book/api/se2
           - file: book/api/velocities
           - file: book/api/integrators
-          - file: book/api/manifolds
           - file: book/api/locomotion
           - file: book/api/symbolic
+          - file: book/api/drawing
+          - file: book/api/manifolds
           - file: book/api/book_paper
           - file: book/api/book_chapters
           - file: book/api/book_demos

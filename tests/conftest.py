@@ -12,6 +12,7 @@ Each draw is a batch, so the batched code paths are exercised at the same time.
 
 from __future__ import annotations
 
+import re
 import zlib
 
 import numpy as np
@@ -88,3 +89,56 @@ def browser():
             yield browser
         finally:
             browser.close()
+
+
+# -- running on every core (`make test`: pytest-xdist, -n auto --dist loadgroup) ----------
+
+# Modules whose tests share one expensive module-scoped fixture and are quick themselves: they
+# run on one worker, which sets the fixture up once (the sample build of three pages).
+WHOLE_MODULES = ("tests/browser/test_launch_and_downloads.py",)
+
+
+def work_unit(nodeid: str) -> str:
+    """The unit of work a test belongs to: its tests run on one worker, in order.
+
+    * the cells of a notebook (nbval's ``book/<chapter>.ipynb::Cell N``): nbval runs them top
+      to bottom in one kernel, so a notebook is one unit;
+    * a module of ``WHOLE_MODULES``: one unit;
+    * any other test: a unit of its own, so that the slow ones (a chapter in JupyterLab, a page
+      in Chromium) spread over the workers.
+    """
+    path = nodeid.split("::", 1)[0]
+    if path.endswith(".ipynb") or path in WHOLE_MODULES:
+        return path
+    return nodeid
+
+
+# An object's default repr names its memory address ("<... at 0x7f...>"), which differs from
+# one worker process to the other; a test id made from one would make the workers' collections
+# differ, and pytest-xdist refuses to run then.
+_ADDRESS = re.compile(r" at 0x[0-9A-Fa-f]+")
+
+
+@pytest.hookimpl(optionalhook=True)  # a pytest-xdist hook: pytest runs without xdist too
+def pytest_xdist_make_scheduler(config, log):
+    """``--dist loadgroup`` with the units of :func:`work_unit`.
+
+    pytest-xdist 3.8's own ``loadgroup`` reads its groups from the test ids, which pytest 9.2
+    no longer lets it change (pytest-xdist issue #1386): its groups would silently be ignored
+    and a notebook's cells spread over two kernels. The work units are named here instead.
+    Like ``loadscope``, the units with most tests are handed out first (the notebooks).
+    Memory addresses in test ids are compared as equal (the workers collect the same tests
+    in the same order; only such an address differs).
+    """
+    if config.getvalue("dist") != "loadgroup":
+        return None
+    from xdist.scheduler import LoadScopeScheduling
+
+    class WorkUnitScheduling(LoadScopeScheduling):
+        def add_node_collection(self, node, collection) -> None:
+            super().add_node_collection(node, [_ADDRESS.sub(" at 0x...", nodeid) for nodeid in collection])
+
+        def _split_scope(self, nodeid: str) -> str:
+            return work_unit(nodeid)
+
+    return WorkUnitScheduling(config, log)

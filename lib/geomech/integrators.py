@@ -5,14 +5,13 @@ The reconstruction equation of a principally kinematic system (paper eq. (37) wi
 along a gait, independent of ``g`` (the connection is invariant under the group). The
 solution is ``g(t) = g(t0) exp(Omega(t))`` locally, where ``Omega`` solves
 
-    Omega_dot = dexpinv_{-Omega}(xi) = xi + 1/2 [Omega, xi] + 1/12 [Omega, [Omega, xi]] + ...
+    Omega_dot = J_r(Omega)^-1 xi = xi + 1/2 [Omega, xi] + 1/12 [Omega, [Omega, xi]] + ...
 
-(the left-trivialised ``dexp^-1``; ``[., .]`` is :func:`geomech.se2.bracket`). Integrating this
-algebra ODE with a Runge-Kutta method and mapping back with the exact ``SE2.exp`` at each
-step is the Runge-Kutta-Munthe-Kaas (RKMK) method; with the classical RK4 tableau and the
-``dexp^-1`` series kept through the double commutator it has order 4. Every iterate stays
-exactly in SE(2) (no drift off the group), and the rotation angles of the steps add up
-exactly, so the heading is accumulated without wrapping.
+with ``J_r`` the right Jacobian of ``exp`` (differentiate ``exp(Omega + dOmega) ~ exp(Omega)
+exp(J_r(Omega) dOmega)``; Munthe-Kaas' ``dexp^-1_{-Omega}``, ``[., .]`` the bracket). RK4 on this
+algebra ODE with the exact closed form :func:`geomech.se2.right_jacobian_inverse`, mapped back
+by the exact ``SE2.exp`` at each step, is the Runge-Kutta-Munthe-Kaas method RKMK4, of order
+4; every iterate stays exactly in SE(2).
 
 The first-order Lie-Euler method ``g_{n+1} = g_n exp(h xi(t_n))`` (:func:`lie_euler`) stays on
 the group too; RKMK4 (:func:`integrate_body_velocity`) has order 4. Both take the body
@@ -20,57 +19,37 @@ velocity as a function of time, ``xi_fun(t) -> (K, 3)`` for a float array ``t`` 
 
 Everything is vectorised over the steps: ``xi`` is sampled at all stage times at once, the
 increments ``Omega_n`` are computed in one go, and the product
-``g0 exp(Omega_0) exp(Omega_1) ...`` is a cumulative sum of rotated translations.
+``g0 exp(Omega_0) exp(Omega_1) ...`` is the pairwise scan :meth:`geomech.se2.SE2.cumprod`
+(error growing like ``log n``), with the heading summed pairwise alongside, unwrapped.
 """
 
 from __future__ import annotations
 
-import numpy as np
-
 import math
 
+import numpy as np
+
 from geomech._validate import as_array, broadcast_batch, is_real_number, require_se2
-from geomech.se2 import SE2, bracket
+from geomech.se2 import SE2, _pairwise_scan, right_jacobian_inverse
 
-__all__ = ["dexpinv", "rkmk4_increments", "compose_increments", "integrate_body_velocity", "lie_euler"]
-
-
-def dexpinv(omega, xi) -> np.ndarray:
-    r"""The truncated left-trivialised inverse ``dexp``: ``xi + [Omega, xi]/2 + [Omega, [Omega, xi]]/12``.
-
-    If ``g(t) = g0 exp(Omega(t))`` then ``g^-1 g_dot = xi`` exactly when
-    ``Omega_dot = dexpinv_{-Omega}(xi)``; this returns that series through second order in
-    ``Omega``, enough for a fourth-order method (the next term, ``-[Omega]^4 xi / 720``,
-    is ``O(h^4)``).
-
-    Args:
-        omega: ``(..., 3)``.
-        xi: ``(..., 3)``.
-
-    Returns:
-        ``(..., 3)``.
-    """
-    omega = as_array(omega, "omega", (3,), where="dexpinv")
-    xi = as_array(xi, "xi", (3,), where="dexpinv")
-    broadcast_batch({"omega": omega.shape[:-1], "xi": xi.shape[:-1]}, where="dexpinv")
-    return _dexpinv(omega, xi)
+__all__ = ["rkmk4_increments", "compose_increments", "integrate_body_velocity", "lie_euler"]
 
 
-def _dexpinv(omega: np.ndarray, xi: np.ndarray) -> np.ndarray:
-    """:func:`dexpinv` for arguments already checked."""
-    b1 = bracket(omega, xi)
-    return xi + 0.5 * b1 + bracket(omega, b1) / 12.0
+def _jr_inverse_times(omega: np.ndarray, xi: np.ndarray) -> np.ndarray:
+    """``J_r(omega)^-1 xi`` for checked arrays (batch shapes broadcast)."""
+    return np.einsum("...ij,...j->...i", right_jacobian_inverse(omega), xi)
 
 
 def rkmk4_increments(xi_start, xi_mid, xi_end, h) -> np.ndarray:
     r"""One RKMK4 step per row: the algebra increment ``Omega`` with ``g_{n+1} = g_n exp(Omega)``.
 
-    Classical RK4 applied to ``Omega_dot = dexpinv_{-Omega}(xi(t))``, ``Omega(t_n) = 0``::
+    Classical RK4 applied to ``Omega_dot = J_r(Omega)^-1 xi(t)``, ``Omega(t_n) = 0``, with
+    the exact inverse right Jacobian :func:`geomech.se2.right_jacobian_inverse`::
 
         k1 = xi(t_n)
-        k2 = dexpinv(h/2 k1, xi(t_n + h/2))
-        k3 = dexpinv(h/2 k2, xi(t_n + h/2))
-        k4 = dexpinv(h k3,   xi(t_n + h))
+        k2 = right_jacobian_inverse(h/2 k1) @ xi(t_n + h/2)
+        k3 = right_jacobian_inverse(h/2 k2) @ xi(t_n + h/2)
+        k4 = right_jacobian_inverse(h k3)   @ xi(t_n + h)
         Omega = h/6 (k1 + 2 k2 + 2 k3 + k4)
 
     Args:
@@ -91,14 +70,17 @@ def rkmk4_increments(xi_start, xi_mid, xi_end, h) -> np.ndarray:
                     where=where)
     h = h[..., None]
     k1 = x0
-    k2 = _dexpinv(0.5 * h * k1, xm)
-    k3 = _dexpinv(0.5 * h * k2, xm)
-    k4 = _dexpinv(h * k3, x1)
+    k2 = _jr_inverse_times(0.5 * h * k1, xm)
+    k3 = _jr_inverse_times(0.5 * h * k2, xm)
+    k4 = _jr_inverse_times(h * k3, x1)
     return h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
 
 
 def compose_increments(g0: SE2, omegas) -> tuple[SE2, np.ndarray]:
     r"""The poses ``g_n = g0 exp(Omega_0) ... exp(Omega_{n-1})`` for ``n = 0..M``.
+
+    ``g0`` then ``SE2.cumprod(omegas, start=g0)``; the heading is summed by the same pairwise
+    scan, so both drift like ``log M`` (a few 1e-14, relative, over 10^5 steps).
 
     Args:
         g0: a single ``SE2``.
@@ -112,15 +94,8 @@ def compose_increments(g0: SE2, omegas) -> tuple[SE2, np.ndarray]:
     om = as_array(omegas, "omegas", (3,), where="compose_increments")
     if om.ndim != 2:
         raise ValueError(f"compose_increments: argument 'omegas' must have shape (M, 3), got {om.shape}")
-    steps = SE2.exp(om)
-    theta0 = float(g0.rotation_angle())
-    theta = theta0 + np.concatenate([[0.0], np.cumsum(om[:, 2])])
-    # translation of g_{n+1} = p_n + R(theta_n) t_n
-    dt = steps.translation()
-    c, s = np.cos(theta[:-1]), np.sin(theta[:-1])
-    rotated = np.stack([c * dt[:, 0] - s * dt[:, 1], s * dt[:, 0] + c * dt[:, 1]], axis=-1)
-    p = g0.translation() + np.concatenate([np.zeros((1, 2)), np.cumsum(rotated, axis=0)])
-    g = SE2.from_xy_theta(p[:, 0], p[:, 1], theta)
+    g = SE2.concatenate([g0.reshape(1), SE2.cumprod(om, start=g0)])
+    theta = g0.rotation_angle() + np.concatenate([[0.0], _pairwise_scan(om[:, 2], np.add)])
     return g, theta
 
 

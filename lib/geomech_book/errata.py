@@ -1,19 +1,33 @@
 r"""The one comparison engine: the paper's statements checked by computation.
 
 For every record of :mod:`geomech_book.paper` (the printed form, transcribed as printed, and a
-derivation by :mod:`geomech.symbolic`), :func:`check` decides whether the two agree:
+derivation by :mod:`geomech.symbolic`), :func:`check` decides whether the two agree, entry by
+entry of the difference ``d = printed - derived``:
 
-1. entry by entry, the difference ``printed - derived`` is expanded (``expand_trig`` then
-   ``expand``) and, if that does not already give 0, simplified with ``sympy.simplify``; an
-   entry reduced to 0 is equal, **decided by simplify**;
-2. an entry that simplify cannot reduce to 0 is evaluated at :data:`N_POINTS` random points
-   (seeded, so the verdict is reproducible); it is equal if ``|printed - derived| <=``
-   :data:`TOLERANCE` ``* (1 + |printed| + |derived|)`` at every point, and different
-   otherwise, **decided by numeric evaluation** (a point where the two differ is a proof that
-   they differ, up to rounding);
-3. a shape mismatch (a matrix where a vector is meant) is **decided by shape**;
-4. a ``"reading"`` record (a sentence no computation can check) is **decided by reading**,
+1. **expanded**: sines and cosines of sums are expanded (``expand_trig``), then products; a
+   difference that is now 0 is equal, **decided by simplification** (method ``"simplify"``);
+2. **by numbers**: otherwise both sides are evaluated with :data:`DIGITS`-digit arithmetic
+   (mpmath) at :data:`N_POINTS` random points (seeded, so the verdict is reproducible; positive
+   symbols drawn positive). A point where ``|printed - derived| >`` :data:`TOLERANCE` ``* (1 +
+   |printed| + |derived|)``, or where one side is finite and the other is not, proves that they
+   differ (the tolerance is far above the rounding of the evaluation, about ``10**-DIGITS``
+   relative): the entry differs, **decided by numeric evaluation**;
+3. **proven**: an entry that agrees at every point is equal only if it is proven so, **decided
+   by simplification**: ``d`` is put over one denominator and its numerator, a polynomial in the
+   sines and cosines of the remaining arguments ``a`` and in everything else, is divided by
+   ``sin(a)**2 + cos(a)**2 - 1`` for each ``a``; a remainder 0 proves ``d = 0`` wherever ``d``
+   is defined. A nonzero remainder proves nothing (two arguments may be related, as ``theta``
+   and ``theta/2`` are), so ``sympy.simplify`` is tried (on at most ``MAX_OPS_FOR_SIMPLIFY``
+   operations). An entry neither proves equal is recorded as equal, decided by numeric
+   evaluation: equal at random points is only *probable*; no registered record is decided so
+   (``tests/paper`` checks that every equality is proven);
+4. a shape mismatch (a matrix where a vector is meant) is **decided by shape**;
+5. a ``"reading"`` record (a sentence no computation can check) is **decided by reading**,
    as its ``reading`` says; :func:`check` reports what the record states.
+
+A derivation may leave its last product multiplied out but unsimplified
+(:class:`~geomech_book.paper.derivations.Unsimplified`): the engine needs no simplified form,
+and the report (:mod:`geomech_book.paper.report`) simplifies only what it shows, the errors.
 
 A ``"claim"`` record (paper eq. (26), (64), (87), the labels of (95), ...) holds if every one of
 its :class:`~geomech_book.paper.Claim` pairs is equal in this sense.
@@ -35,9 +49,9 @@ Example:
 from __future__ import annotations
 
 import dataclasses
-import math
 from typing import Sequence
 
+import mpmath
 import numpy as np
 import sympy as sp
 
@@ -48,6 +62,7 @@ __all__ = [
     "Verdict",
     "TOLERANCE",
     "N_POINTS",
+    "DIGITS",
     "compare",
     "check",
     "check_all",
@@ -69,11 +84,12 @@ __all__ = [
 TOLERANCE = 1e-12
 #: Number of random points of the numeric comparison.
 N_POINTS = 6
+#: Decimal digits of the numeric comparison's arithmetic (mpmath).
+DIGITS = 30
 #: Seed of the random points.
 SEED = 20240607
-#: Expressions with more operations than this skip ``sympy.simplify`` and go to numbers.
+#: Differences with more operations than this are not given to ``sympy.simplify`` (step 3).
 MAX_OPS_FOR_SIMPLIFY = 80
-
 
 
 @dataclasses.dataclass(frozen=True)
@@ -83,7 +99,7 @@ class Verdict:
     Attributes:
         number: the equation's number in :mod:`geomech_book.paper`.
         matches: whether the printed form equals the derived one (or the claim holds).
-        method: what decided: ``"simplify"`` (every difference simplified to 0),
+        method: what decided: ``"simplify"`` (every difference proven 0, steps 1 and 3),
             ``"numeric"`` (some difference was decided by numbers), ``"shape"``, or
             ``"reading"`` (a sentence no computation can check; the record's ``reading`` says
             how it was decided).
@@ -126,30 +142,46 @@ def _entry_name(i: int, j: int, shape: tuple, blocks: Sequence[str]) -> str:
     return f"entry ({i + 1}, {j + 1})"
 
 
-def _symbolically_zero(d: sp.Expr) -> bool:
-    if d == 0:
-        return True
-    e = sp.expand(sp.expand_trig(d))
-    if e == 0:
-        return True
-    if sp.count_ops(e) > MAX_OPS_FOR_SIMPLIFY:
-        return False
-    return sp.simplify(e) == 0
+def _exactly_zero(d: sp.Expr) -> bool:
+    """Step 3: the expanded ``d`` reduces to 0 modulo ``sin**2 + cos**2 = 1``, or simplifies to 0."""
+    num = sp.expand(sp.fraction(sp.together(d))[0])
+    arguments = {f.args[0] for f in num.atoms(sp.sin, sp.cos) if f.args[0].free_symbols}
+    for a in sorted(arguments, key=sp.default_sort_key):
+        if num == 0:
+            break
+        try:
+            num = sp.expand(sp.rem(num, sp.sin(a) ** 2 + sp.cos(a) ** 2 - 1, sp.sin(a)))
+        except sp.PolynomialError:  # an argument inside another one's: leave it to simplify
+            continue
+    return num == 0 or (sp.count_ops(d) <= MAX_OPS_FOR_SIMPLIFY and sp.simplify(d) == 0)
 
 
 def _numerically_equal(a: sp.Expr, b: sp.Expr, seed: int) -> bool:
-    syms = sorted((a - b).free_symbols | a.free_symbols | b.free_symbols, key=lambda s: s.name)
-    fa = sp.lambdify(syms, a, "math")
-    fb = sp.lambdify(syms, b, "math")
+    """Step 2: ``a`` and ``b`` agree at :data:`N_POINTS` seeded random points, to :data:`DIGITS` digits."""
+    syms = sorted(a.free_symbols | b.free_symbols, key=lambda s: s.name)
+    fa, fb = (sp.lambdify(syms, e, "mpmath") for e in (a, b))
     rng = np.random.default_rng(seed)
-    for _ in range(N_POINTS):
-        point = [float(p) for p in rng.uniform(-2.0, 2.0, len(syms))]
-        va, vb = complex(fa(*point)), complex(fb(*point))
-        if not (math.isfinite(abs(va)) and math.isfinite(abs(vb))):
-            return False
-        if abs(va - vb) > TOLERANCE * (1.0 + abs(va) + abs(vb)):
-            return False
+    with mpmath.workdps(DIGITS):
+        for _ in range(N_POINTS):
+            draws = rng.uniform(-2.0, 2.0, len(syms))
+            point = [mpmath.mpf(abs(p) if s.is_nonnegative else p) for s, p in zip(syms, draws)]
+            va, vb = mpmath.mpmathify(fa(*point)), mpmath.mpmathify(fb(*point))
+            finite = mpmath.isfinite(va), mpmath.isfinite(vb)
+            if finite[0] != finite[1]:
+                return False  # defined on one side only: they differ here
+            if all(finite) and abs(va - vb) > TOLERANCE * (1 + abs(va) + abs(vb)):
+                return False
     return True
+
+
+def _entry_verdict(a: sp.Expr, b: sp.Expr, seed: int) -> tuple:
+    """``(equal, method)`` of one entry, by steps 1-3 of the module docstring."""
+    d = sp.expand(sp.expand_trig(a - b))
+    if d == 0:
+        return True, "simplify"
+    if not _numerically_equal(a, b, seed):
+        return False, "numeric"
+    return True, ("simplify" if _exactly_zero(d) else "numeric")
 
 
 def compare(printed, derived, *, blocks: Sequence[str] = (), seed: int = SEED) -> tuple:
@@ -178,11 +210,11 @@ def compare(printed, derived, *, blocks: Sequence[str] = (), seed: int = SEED) -
     differences = []
     for i in range(a.rows):
         for j in range(a.cols):
-            ea, eb = sp.sympify(a[i, j]), sp.sympify(b[i, j])
-            if _symbolically_zero(ea - eb):
-                continue
-            method = "numeric"
-            if not _numerically_equal(ea, eb, seed + 7919 * i + 104729 * j):
+            seed_ij = seed + 7919 * i + 104729 * j
+            equal, how = _entry_verdict(sp.sympify(a[i, j]), sp.sympify(b[i, j]), seed_ij)
+            if how == "numeric":
+                method = "numeric"
+            if not equal:
                 differences.append(_entry_name(i, j, a.shape, blocks))
     return not differences, method, tuple(differences)
 

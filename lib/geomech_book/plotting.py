@@ -1,8 +1,9 @@
 """Drawing poses, frames and rigid bodies with matplotlib (the paper's figures: :mod:`geomech_book.figures`).
 
-Everything the chapters draw is drawn here, so that the figures are computed from the model
-by the library (never drawn from remembered numbers) and can be tested without a browser.
-The colour cycle is Okabe-Ito, readable by colour-blind readers.
+The chapters draw poses, frames and bodies with these functions and the snake, its
+connection fields and its gaits with :mod:`geomech_book.drawing`, so that the figures are
+computed from the model by the library (never drawn from remembered numbers) and can be
+tested without a browser. The colour cycle is Okabe-Ito, readable by colour-blind readers.
 """
 
 from __future__ import annotations

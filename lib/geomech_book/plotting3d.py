@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from geomech import manifolds
+from geomech_book import manifolds
 
 __all__ = [
     "view_direction",

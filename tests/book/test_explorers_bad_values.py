@@ -26,10 +26,11 @@ from geomech_book.explorers.snake_connection import SnakeVelocityExplorer
 from geomech_book.explorers.snake_frames import SnakeFramesExplorer
 from geomech_book.explorers.snake_gaits import SnakeGaitExplorer
 from geomech_book.explorers.snake_motion import SnakeMotionExplorer
+from geomech_book.explorers.beyond_paper import ConventionsExplorer
 
 EXPLORERS = [ActionsExplorer, SpatialVelocityExplorer, ExpSeriesExplorer, SubgroupExplorer,
              LiftedActionsExplorer, ArmTorusExplorer, TorusCurveExplorer, SnakeVelocityExplorer,
-             SnakeFramesExplorer, SnakeGaitExplorer, SnakeMotionExplorer, SnakeApp]
+             SnakeFramesExplorer, SnakeGaitExplorer, SnakeMotionExplorer, SnakeApp, ConventionsExplorer]
 
 #: Values that are not a finite real number, by kind.
 BAD_VALUES = {

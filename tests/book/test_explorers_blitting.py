@@ -22,6 +22,7 @@ from PIL import Image
 from geomech_book.explorers.actions import ActionsExplorer
 from geomech_book.explorers.adjoint import SpatialVelocityExplorer
 from geomech_book.explorers.app import SnakeApp
+from geomech_book.explorers.beyond_paper import ConventionsExplorer
 from geomech_book.explorers.base import Explorer, axes_content, redrawn_artists
 from geomech_book.explorers.lifted import LiftedActionsExplorer
 from geomech_book.explorers.snake_connection import SnakeVelocityExplorer
@@ -30,7 +31,7 @@ from geomech_book.explorers.snake_gaits import SnakeGaitExplorer
 from geomech_book.explorers.snake_motion import SnakeMotionExplorer
 
 BLITTED = (ActionsExplorer, SpatialVelocityExplorer, LiftedActionsExplorer, SnakeVelocityExplorer,
-           SnakeFramesExplorer, SnakeGaitExplorer, SnakeApp, SnakeMotionExplorer)
+           SnakeFramesExplorer, SnakeGaitExplorer, SnakeApp, SnakeMotionExplorer, ConventionsExplorer)
 
 
 def _png_pixels(ex) -> np.ndarray:

@@ -2,7 +2,7 @@
 
 The controls are driven programmatically (as a user would, through ``controls[name].value``,
 and through ``set``), and the figure's artist data are compared with what the model
-(``geomech.manifolds``) says.
+(``geomech_book.manifolds``) says.
 """
 
 from __future__ import annotations
@@ -14,7 +14,7 @@ matplotlib.use("Agg")
 import numpy as np
 import pytest
 
-from geomech import manifolds
+from geomech_book import manifolds
 from geomech_book.demos import manifolds as manifold_demos
 from geomech_book.explorers.manifolds import ArmTorusExplorer, TorusCurveExplorer, arrow_polyline
 from geomech_book.figures.manifolds import MAJOR, MINOR

@@ -10,7 +10,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 
-from geomech import manifolds
+from geomech_book import manifolds
 from geomech_book.demos import manifolds as manifold_demos
 from geomech_book.figures.manifolds import MAJOR, MINOR, figure1, figure2, figure3, tangent_bundle_circle
 

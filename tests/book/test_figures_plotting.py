@@ -10,7 +10,8 @@ matplotlib.use("Agg")
 import numpy as np
 import pytest
 
-from geomech import SE2, manifolds
+from geomech import SE2
+from geomech_book import manifolds
 from geomech_book import plotting, plotting3d
 from geomech_book.explorers.base import check_parameter, fixed_width, wrap_lines
 from geomech_book.figures import snake_gaits

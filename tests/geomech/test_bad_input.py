@@ -22,7 +22,8 @@ import numpy as np
 import pytest
 
 import geomech
-from geomech import SE2, integrators, manifolds, velocities
+from geomech import SE2, integrators, se2, velocities
+from geomech_book import manifolds
 from geomech.locomotion import connection_fields
 
 GOOD = SE2.from_xy_theta(1.0, 2.0, 0.3)
@@ -74,6 +75,13 @@ POSE_ENTRIES = [
     Entry("body_point_velocity", "g", lambda v: velocities.body_point_velocity(v, XI, [0.0, 0.0])),
     Entry("origin_point_velocity", "g", lambda v: velocities.origin_point_velocity(v, XI)),
     Entry("instantaneous_centre", "g", lambda v: velocities.instantaneous_centre(v, XI)),
+    Entry("SE2.between", "other", lambda v: GOOD.between(v)),
+    Entry("SE2.rminus", "other", lambda v: GOOD.rminus(v)),
+    Entry("SE2.lminus", "other", lambda v: GOOD.lminus(v)),
+    Entry("SE2.isclose", "other", lambda v: GOOD.isclose(v)),
+    Entry("SE2.allclose", "other", lambda v: GOOD.allclose(v)),
+    Entry("interpolate", "a", lambda v: se2.interpolate(v, GOOD, 0.5)),
+    Entry("interpolate", "b", lambda v: se2.interpolate(GOOD, v, 0.5)),
 ]
 BAD_POSES = {"matrix": np.eye(3), "string": "g", "none": None, "xyt_list": [0.0, 0.0, 0.0]}
 
@@ -118,8 +126,13 @@ TWIST_ENTRIES = [  # arguments of shape (..., 3)
     Entry("rkmk4_increments", "xi_start", lambda v: integrators.rkmk4_increments(v, XI, XI, 0.1)),
     Entry("rkmk4_increments", "xi_mid", lambda v: integrators.rkmk4_increments(XI, v, XI, 0.1)),
     Entry("rkmk4_increments", "xi_end", lambda v: integrators.rkmk4_increments(XI, XI, v, 0.1)),
-    Entry("dexpinv", "omega", lambda v: integrators.dexpinv(v, XI)),
-    Entry("dexpinv", "xi", lambda v: integrators.dexpinv(XI, v)),
+    Entry("right_jacobian", "xi", lambda v: se2.right_jacobian(v)),
+    Entry("left_jacobian", "xi", lambda v: se2.left_jacobian(v)),
+    Entry("right_jacobian_inverse", "xi", lambda v: se2.right_jacobian_inverse(v)),
+    Entry("left_jacobian_inverse", "xi", lambda v: se2.left_jacobian_inverse(v)),
+    Entry("SE2.rplus", "tau", lambda v: GOOD.rplus(v)),
+    Entry("SE2.lplus", "tau", lambda v: GOOD.lplus(v)),
+    Entry("SE2.cumprod", "increments", lambda v: SE2.cumprod(v)),
 ]
 PLANE_POINT_ENTRIES = [  # arguments of shape (..., 2): points of the plane, chart coordinates
     Entry("velocity_field", "points", lambda v: velocities.velocity_field(GOOD, XI, v)),
@@ -179,6 +192,15 @@ BATCH_ENTRIES = [  # (where, the two arguments, a call with batches (3,) and (4,
     ("TgLh", ("g", "h"), lambda: velocities.TgLh(SE2.identity((3,)), SE2.identity((4,)))),
     ("TgRh", ("g", "h"), lambda: velocities.TgRh(SE2.identity((3,)), SE2.identity((4,)))),
     ("bracket", ("xi", "eta"), lambda: geomech.bracket(np.zeros((3, 3)), np.zeros((4, 3)))),
+    ("SE2.between", ("self", "other"), lambda: SE2.identity(3).between(SE2.identity(4))),
+    ("SE2.rminus", ("self", "other"), lambda: SE2.identity(3).rminus(SE2.identity(4))),
+    ("SE2.lminus", ("self", "other"), lambda: SE2.identity(3).lminus(SE2.identity(4))),
+    ("SE2.isclose", ("self", "other"), lambda: SE2.identity(3).isclose(SE2.identity(4))),
+    ("SE2.rplus", ("self", "tau"), lambda: SE2.identity(3).rplus(np.zeros((4, 3)))),
+    ("SE2.lplus", ("self", "tau"), lambda: SE2.identity(3).lplus(np.zeros((4, 3)))),
+    ("interpolate", ("a", "b"), lambda: se2.interpolate(SE2.identity(3), SE2.identity(4), 0.5)),
+    ("interpolate", ("b", "s"), lambda: se2.interpolate(GOOD, SE2.identity(3), np.zeros(4))),
+    ("SE2.cumprod", ("start", "increments without axis"), lambda: SE2.cumprod(np.zeros((5, 4, 3)), start=SE2.identity(3))),
     ("SE2.from_xy_theta", ("x", "y"), lambda: SE2.from_xy_theta(np.zeros(3), np.zeros(4), 0.0)),
     ("TangentVector", ("x", "v"), lambda: manifolds.TangentVector(NORTH, np.zeros((3, 2)), np.zeros((4, 2)))),
     ("pushforward", ("jacobian", "v"), lambda: manifolds.pushforward(np.zeros((3, 3, 2)), np.zeros((4, 2)))),
@@ -196,6 +218,8 @@ def test_batch_shapes_that_do_not_broadcast_are_named(where, names, call):
 # ========================================================================= tolerances
 TOLERANCE_ENTRIES = [
     Entry("instantaneous_centre", "atol", lambda v: velocities.instantaneous_centre(GOOD, XI, atol=v)),
+    Entry("SE2.isclose", "rtol", lambda v: GOOD.isclose(GOOD, rtol=v)),
+    Entry("SE2.isclose", "atol", lambda v: GOOD.isclose(GOOD, atol=v)),
 ]
 BAD_TOLERANCES = {"nan": np.nan, "inf": np.inf, "negative": -1e-9, "string": "1e-9", "complex": 1e-9j,
                   "none": None, "bool": True, "array": np.array([1e-9, 1e-9])}
@@ -249,6 +273,8 @@ COUNT_ENTRIES = [  # (entry, the smallest count it accepts)
     (Entry("bundle_projection", "dim", lambda v: manifolds.bundle_projection([0.1, 0.2], v)), 1),
     (Entry("shape_grid", "n", lambda v: connection_fields.shape_grid(1.0, n=v)), 2),
     (Entry("integrate_body_velocity", "steps", lambda v: integrators.integrate_body_velocity(lambda t: XI, 0.0, 1.0, v)), 1),
+    (Entry("SE2.identity", "batch_shape", lambda v: SE2.identity(v)), 0),
+    (Entry("SE2.sample_uniform", "batch_shape", lambda v: SE2.sample_uniform(np.random.default_rng(0), (2, v))), 0),
 ]
 WRONG_TYPE_COUNTS = {"float": 2.5, "integral_float": 2.0, "string": "3", "none": None, "bool": True, "nan": np.nan}
 
@@ -264,6 +290,52 @@ def test_a_count_below_its_minimum_is_refused(entry, minimum):
 def test_a_count_must_be_an_integer(entry, bad):
     with pytest.raises((TypeError, ValueError), match=names_argument(entry, r"must be (an integer|a positive integer)")):
         entry.call(bad)
+
+
+# ================================================ batch axes (stack, concatenate, scans, unwrap)
+AXIS_ENTRIES = [  # each with a batch of ndim 1 (stack: 2 axes in the result)
+    Entry("SE2.stack", "axis", lambda v: SE2.stack([GOOD, GOOD], axis=v)),
+    Entry("SE2.concatenate", "axis", lambda v: SE2.concatenate([SE2.identity(2), SE2.identity(3)], axis=v)),
+    Entry("SE2.cumprod", "axis", lambda v: SE2.cumprod(np.zeros((4, 3)), axis=v)),
+    Entry("SE2.xy_theta", "axis", lambda v: SE2.identity(4).xy_theta(unwrap=True, axis=v)),
+]
+BAD_AXES = {"float": 0.5, "none": None, "bool": True, "string": "0", "too_large": 2, "too_negative": -3}
+
+
+@pytest.mark.parametrize("entry, bad", cases(AXIS_ENTRIES, BAD_AXES))
+def test_a_batch_axis_must_be_an_integer_in_range(entry, bad):
+    with pytest.raises(ValueError, match=names_argument(entry, r"must be an integer in \[-\d, \d\] \(batch axes\)")):
+        entry.call(bad)
+
+
+@pytest.mark.parametrize("entry", [Entry("SE2.cumprod", "axis", lambda: SE2.cumprod(GOOD)),
+                                   Entry("SE2.xy_theta", "axis", lambda: GOOD.xy_theta(unwrap=True))], ids=str)
+def test_a_scan_over_a_single_pose_is_refused(entry):
+    with pytest.raises(ValueError, match=re.escape(f"{entry.where}: a single pose (batch shape ()) has no batch axis")):
+        entry.call()
+
+
+# ============================================= sequences of poses, random generators, cumprod's start
+SEQUENCE_ENTRIES = [Entry("SE2.stack", "elements", SE2.stack), Entry("SE2.concatenate", "elements", SE2.concatenate)]
+
+
+@pytest.mark.parametrize("entry, bad", cases(SEQUENCE_ENTRIES, {"empty": [], "matrix_inside": [GOOD, np.eye(3)],
+                                                               "number": 5, "one_pose": GOOD, "string": "gh"}))
+def test_a_sequence_of_poses_must_be_a_non_empty_sequence_of_SE2(entry, bad):
+    with pytest.raises(TypeError, match=names_argument(entry, "must be a non-empty sequence of SE2")):
+        entry.call(bad)
+
+
+@pytest.mark.parametrize("bad", [0, None, "rng", np.random.RandomState(0)], ids=["0", "None", "str", "RandomState"])
+def test_sample_uniform_needs_a_numpy_generator(bad):
+    with pytest.raises(TypeError, match=r"SE2.sample_uniform: argument 'rng' must be a Generator, got "):
+        SE2.sample_uniform(bad, 3)
+
+
+@pytest.mark.parametrize("bad", [np.eye(3), "g", [0.0, 0.0, 0.0]], ids=repr)
+def test_cumprod_start_must_be_an_SE2_or_None(bad):
+    with pytest.raises(TypeError, match=r"SE2.cumprod: argument 'start' must be an SE2, got "):
+        SE2.cumprod(np.zeros((4, 3)), start=bad)
 
 
 # ======================================================================== chart arguments
@@ -340,6 +412,9 @@ def test_a_callback_argument_must_be_callable(entry, bad):
 # ================================================= valid real input is accepted, not refused
 REAL_ENTRIES = [  # entry.call(v) with v = (a, b, c): three real numbers in one array argument
     Entry("SE2.exp", "xi", lambda v: SE2.exp(v).parameters),
+    Entry("right_jacobian", "xi", lambda v: se2.right_jacobian(v)),
+    Entry("right_jacobian_inverse", "xi", lambda v: se2.right_jacobian_inverse(v)),
+    Entry("SE2.rplus", "tau", lambda v: GOOD.rplus(v).parameters),
     Entry("velocity_field", "xi_b", lambda v: velocities.velocity_field(GOOD, v, [1.0, -1.0])),
     Entry("instantaneous_centre", "xi_b", lambda v: velocities.instantaneous_centre(GOOD, v)),
     Entry("body_velocity", "g_dot", lambda v: velocities.body_velocity(GOOD, v)),
@@ -384,6 +459,15 @@ def test_python_ints_beyond_int64_are_accepted_when_a_float_holds_them():
         (lambda: GOOD == GOOD, TypeError, r"allclose"),
         (lambda: geomech.vee(np.eye(3)), ValueError, r"'matrix' is not in se\(2\)"),
         (lambda: SE2.stack([]), TypeError, r"non-empty sequence of SE2"),
+        (lambda: SE2.concatenate([SE2.identity((2, 3)), SE2.identity((2, 4))]), ValueError,
+         r"SE2.concatenate: the elements' batch shapes must agree except along axis 0, got \[\(2, 3\), \(2, 4\)\]"),
+        (lambda: SE2.concatenate([SE2.identity(2), SE2.identity((2, 1))]), ValueError, r"must agree except along axis 0"),
+        (lambda: SE2.identity(6).reshape(4, 2), ValueError, r"SE2.reshape: argument 'shape' \(4, 2\) does not fit batch shape \(6,\)"),
+        (lambda: SE2.identity(6).reshape("a"), ValueError, r"SE2.reshape: argument 'shape'"),
+        (lambda: np.asarray(GOOD), TypeError, r"an SE2 is not an array: use g.parameters .*g.as_matrix\(\)"),
+        (lambda: np.array([GOOD, GOOD]), TypeError, r"an SE2 is not an array"),
+        (lambda: se2.interpolate(GOOD, GOOD, [np.nan]), ValueError, r"interpolate: argument 's' contains 1 non-finite"),
+        (lambda: se2.interpolate(GOOD, GOOD, 1j), TypeError, r"interpolate: argument 's' must be a real numeric array"),
         (lambda: velocities.transport(GOOD, XI, GOOD, side="up"), ValueError, r"transport: argument 'side' must be 'left' or 'right'"),
         (lambda: manifolds.StereographicChart("east"), ValueError, r"'pole' must be 'north' or 'south'"),
         (lambda: manifolds.SphericalChart(np.diag([1.0, 1.0, -1.0])), ValueError, r"'frame' must be a rotation"),

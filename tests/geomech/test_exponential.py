@@ -213,8 +213,19 @@ def test_subgroup_functions_reject_bad_input():
         exponential_demos.one_parameter_subgroup(np.zeros((2, 3)), [0.0])
     with pytest.raises(ValueError, match="'t' contains"):
         exponential_demos.one_parameter_subgroup([1.0, 0.0, 0.0], [np.inf])
-    with pytest.raises(TypeError, match="'start' must be a single SE2"):
-        exponential_demos.one_parameter_subgroup([1.0, 0.0, 0.0], [0.0], start=SE2.identity((2,)))
+    with pytest.raises(TypeError, match="'start' must be an SE2 or None, got ndarray"):
+        exponential_demos.one_parameter_subgroup([1.0, 0.0, 0.0], [0.0], start=np.eye(3))
+
+
+def test_subgroup_from_a_batch_of_starts(rng):
+    """A batch of starts (4, 1) against times (5,): the (4, 5) poses start_i exp(t_j xi), paper eq. (43)."""
+    xi, t = np.array([0.8, -0.3, 1.7]), np.linspace(-1.0, 2.0, 5)
+    starts = sample_se2("uniform", rng, 4)
+    g = exponential_demos.one_parameter_subgroup(xi, t, start=starts[:, None])
+    assert g.batch_shape == (4, 5)
+    for i in range(4):
+        for j in range(5):
+            assert_se2_close(g[i, j], starts[i] @ SE2.exp(t[j] * xi))
 
 
 # ----------------------------------------------------------------------------- velocities

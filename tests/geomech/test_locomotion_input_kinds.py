@@ -83,6 +83,7 @@ CALLBACK_ENTRY_POINTS = {
     "simulate (Gait subclass)": (lambda poison: PAPER.simulate(_RawGait(poison)), r"simulate: argument 'gait' returned a"),
     "body_velocity_along": (lambda poison: reconstruction.body_velocity_along(PAPER, _RawGait(poison), [0.0, 1.0]),
                             r"body_velocity_along: argument 'gait' returned"),
+    "check_gait": (lambda poison: reconstruction.check_gait(PAPER, _RawGait(poison)), r"check_gait: argument 'gait' returned a"),
     "integrate_body_velocity": (lambda poison: integrators.integrate_body_velocity(lambda t: poison(_twist(t)), 0.0, 1.0, 4),
                                 r"integrate_body_velocity: argument 'xi_fun\(t\)'"),
     "lie_euler": (lambda poison: integrators.lie_euler(lambda t: poison(_twist(t)), 0.0, 1.0, 4),
@@ -128,6 +129,8 @@ def test_field_arrows_refuses_complex_and_keeps_nan_as_zero():
 SCALE_ENTRY_POINTS = {
     # name: (f(snake) -> array, how the value scales with the length factor s)
     "connection": (lambda snake: snake.connection(SHAPES), lambda s: np.array([s, s, 1.0])[:, None]),
+    "connection (hatton)": (lambda snake: snake.connection(SHAPES, convention="hatton"), lambda s: np.array([s, s, 1.0])[:, None]),
+    "body_velocity": (lambda snake: snake.body_velocity(SHAPES, [1.0, -0.5]), lambda s: np.array([s, s, 1.0])),
     "constraint_determinant": (lambda snake: snake.constraint_determinant(SHAPES), lambda s: s),
     "pfaffian": (lambda snake: snake.pfaffian(SHAPES), lambda s: np.array([1, 1, s, s, s])),
     "body_jacobians": (lambda snake: snake.body_jacobians(SHAPES), lambda s: np.array([s, s, 1])[:, None] * np.array([1 / s, 1 / s, 1, 1, 1])),
@@ -135,6 +138,7 @@ SCALE_ENTRY_POINTS = {
     "simulate": (lambda snake: snake.simulate(AWAY, steps_per_period=64).net_displacement(), lambda s: np.array([s, s, 1.0])),
     "body_velocity_along": (lambda snake: reconstruction.body_velocity_along(snake, AWAY, [0.5, 1.0]), lambda s: np.array([s, s, 1.0])),
     "length_scale": (lambda snake: np.array(snake.length_scale), lambda s: s),
+    "check_gait": (lambda snake: np.array([reconstruction.check_gait(snake, AWAY, samples=64).closest_distance]), lambda s: 1.0),
 }
 
 
@@ -152,6 +156,8 @@ def test_results_scale_with_the_snake_and_stay_finite(entry, factor):
 def test_connection_parts_refuse_a_numerator_outside_float64(factor):
     with pytest.raises(ValueError, match=r"connection_parts: the numerator scales as length_scale\*\*2"):
         geomech.KinematicSnake.paper(factor).connection_parts(SHAPES)
+    with pytest.raises(ValueError, match=r"body_velocity_parts: the numerator scales as length_scale\*\*2"):
+        geomech.KinematicSnake.paper(factor).body_velocity_parts(SHAPES, SHAPES)
     num, det = geomech.KinematicSnake.paper(1e100).connection_parts(SHAPES)
     np.testing.assert_allclose(num / det[:, None, None] / np.array([1e100, 1e100, 1])[:, None],
                                PAPER.connection(SHAPES), rtol=1e-12)
@@ -165,9 +171,6 @@ def test_valid_lengths_are_accepted(L):
 
 # ---------------------------------------------------------------------- errors name the user's argument
 NAMING_CASES = [
-    (lambda: integrators.dexpinv([1.0, 2.0], [0.0, 0.0, 1.0]), r"dexpinv: argument 'omega' must have shape"),
-    (lambda: integrators.dexpinv([0.0, 0.0, 1.0], [[1.0, 2.0]]), r"dexpinv: argument 'xi' must have shape"),
-    (lambda: integrators.dexpinv(np.zeros((2, 3)), np.zeros((3, 3))), r"dexpinv: batch shapes do not broadcast: 'omega'"),
     (lambda: integrators.rkmk4_increments(np.zeros((4, 3)), np.zeros((4, 2)), np.zeros((4, 3)), 0.1),
      r"rkmk4_increments: argument 'xi_mid' must have shape"),
     (lambda: integrators.rkmk4_increments(np.zeros((4, 3)), np.zeros((5, 3)), np.zeros((4, 3)), 0.1),
@@ -189,6 +192,18 @@ NAMING_CASES = [
     (lambda: reconstruction.body_velocity_along(PAPER, geomech.paper_gait(), [1.0, 0.0]),
      r"body_velocity_along: argument 't' must be a 1-D array of increasing times"),
     (lambda: reconstruction.simulate("snake", geomech.paper_gait()), r"simulate: argument 'snake' must be a KinematicSnake"),
+    (lambda: reconstruction.check_gait("snake", geomech.paper_gait()), r"check_gait: argument 'snake' must be a KinematicSnake"),
+    (lambda: reconstruction.check_gait(PAPER, "gait"), r"check_gait: argument 'gait' must be a Gait"),
+    (lambda: reconstruction.check_gait(PAPER, geomech.paper_gait(), samples=1), r"check_gait: argument 'samples' must be an integer >= 2"),
+    (lambda: reconstruction.check_gait(PAPER, geomech.paper_gait(), samples=64.0), r"check_gait: argument 'samples' must be an integer"),
+    (lambda: reconstruction.check_gait(PAPER, geomech.paper_gait(), t0=np.nan), r"check_gait: argument 't0' must be a finite number"),
+    (lambda: reconstruction.check_gait(PAPER, geomech.paper_gait(), duration=-1.0), r"check_gait: argument 'duration' must be a positive"),
+    (lambda: reconstruction.check_gait(geomech.KinematicSnake([1, 1, 1, 1]), AWAY), r"check_gait: argument 'gait' has 2 shape variable|exactly three wheeled links"),
+    (lambda: PAPER.connection(SHAPES, convention="Hatton"), r"KinematicSnake.connection: argument 'convention' must be 'paper' or 'hatton'"),
+    (lambda: PAPER.body_velocity(SHAPES, SHAPES, convention=None), r"KinematicSnake.body_velocity: argument 'convention' must be 'paper' or 'hatton'"),
+    (lambda: PAPER.body_velocity_parts(SHAPES, [1.0, 2.0, 3.0]), r"KinematicSnake.body_velocity_parts: argument 'alpha_dot' must have shape"),
+    (lambda: PAPER.body_velocity_parts(SHAPES, np.zeros((3, 2))), r"KinematicSnake.body_velocity_parts: batch shapes do not broadcast"),
+    (lambda: PAPER.body_velocity_parts([np.nan, 0.0], [1.0, 0.0]), r"KinematicSnake.body_velocity_parts: argument 'alpha' contains 1 non-finite"),
 ]
 
 

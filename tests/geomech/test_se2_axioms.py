@@ -254,6 +254,44 @@ def test_ad_is_derivative_of_Ad(rng):
     np.testing.assert_allclose(fd, ad(xi), atol=1e-8)
 
 
+# ------------------------------------------------------------------ manifold operations (Sola et al. 2018)
+@samplers
+def test_plus_of_minus_and_minus_of_plus(kind, rng):
+    g, h = sample_se2(kind, rng), sample_se2(kind, rng)
+    tau = sample_twist(kind, rng)
+    assert_se2_close(h.rplus(g.rminus(h)), g)
+    assert_se2_close(h.lplus(g.lminus(h)), g)
+    np.testing.assert_allclose(g.rplus(tau).rminus(g), tau, rtol=RTOL, atol=1e-9)
+    np.testing.assert_allclose(g.lplus(tau).lminus(g), tau, rtol=RTOL, atol=1e-9)
+
+
+@samplers
+def test_plus_minus_and_between_definitions(kind, rng):
+    g, h = sample_se2(kind, rng), sample_se2(kind, rng)
+    tau = sample_twist(kind, rng)
+    assert_se2_close(g.rplus(tau), g @ SE2.exp(tau))
+    assert_se2_close(g.lplus(tau), SE2.exp(tau) @ g)
+    np.testing.assert_array_equal(g.rminus(h), (h.inverse() @ g).log())
+    np.testing.assert_array_equal(g.lminus(h), (g @ h.inverse()).log())
+    assert_se2_close(g.between(h), g.inverse() @ h)
+    assert_se2_close(g @ g.between(h), h)
+
+
+@samplers
+def test_cumprod_of_two_is_the_product(kind, rng):
+    g, h = sample_se2(kind, rng), sample_se2(kind, rng)
+    both = SE2.cumprod(SE2.stack([g, h]))
+    assert_se2_close(both[0], g)
+    assert_se2_close(both[1], g @ h)
+
+
+@samplers
+def test_isclose_is_the_elementwise_allclose(kind, rng):
+    g = sample_se2(kind, rng)
+    assert g.isclose(g).all() and g.allclose(g)
+    assert not g.isclose(g.rplus([0.0, 0.0, 1e-3])).any()
+
+
 # ------------------------------------------------------------------ hat, vee, bracket
 @samplers
 def test_hat_vee_round_trip(kind, rng):

@@ -18,6 +18,7 @@ import numpy as np
 import pytest
 
 from geomech import SE2, ad, bracket, hat, vee
+from geomech.se2 import interpolate, left_jacobian_inverse, right_jacobian, right_jacobian_inverse
 
 G = SE2.from_xy_theta(1.0, 2.0, 0.3)
 M = SE2.from_xy_theta(1.0, 2.0, np.pi).as_matrix()  # exactly orthonormal: passes atol = 0
@@ -28,6 +29,8 @@ TOLERANCE_ENTRY_POINTS = {
     "SE2.from_matrix(atol)": lambda tol: SE2.from_matrix(M, atol=tol),
     "SE2.allclose(rtol)": lambda tol: G.allclose(G, rtol=tol),
     "SE2.allclose(atol)": lambda tol: G.allclose(G, atol=tol),
+    "SE2.isclose(rtol)": lambda tol: G.isclose(G, rtol=tol),
+    "SE2.isclose(atol)": lambda tol: G.isclose(G, atol=tol),
     "vee(atol)": lambda tol: vee(hat([1.0, 2.0, 3.0]), atol=tol),
 }
 BAD_TOLERANCES = [math.nan, math.inf, -math.inf, -1e-9, "1e-9", None, True, 1j]
@@ -121,6 +124,13 @@ def test_bracket_of_a_twist_with_itself_is_zero_at_every_scale(scale):
     np.testing.assert_array_equal(bracket(xi, xi), 0.0)
 
 
+@pytest.mark.parametrize("xi", [[1.7e308, -1.7e308, 3.0], [1e300, 1e300, 1e-300], [0.0, 0.0, 1e300]])
+def test_jacobians_of_huge_twists_are_the_finite_true_values(xi):
+    """|P + iQ| <= 1/2 and the block has modulus <= 1: J_r of any finite twist is finite (no OverflowError)."""
+    jac = right_jacobian(xi)
+    assert np.all(np.isfinite(jac)) and np.all(np.abs(jac[:2, 2]) <= 0.5 * abs(xi[0]) + 0.5 * abs(xi[1]))
+
+
 def test_bracket_at_large_scale_is_the_scaled_bracket():
     xi, eta = np.array([1.0, -2.0, 3.0]), np.array([0.5, 0.25, -1.0])
     np.testing.assert_allclose(bracket(1e200 * xi, 1e100 * eta), 1e300 * bracket(xi, eta), rtol=1e-15)
@@ -135,6 +145,10 @@ OVERFLOWING = {
     "SE2 @ (points)": lambda: SE2.from_xy_theta(1.7e308, 0.0, 0.0) @ np.array([1.7e308, 0.0]),
     "SE2.inverse": lambda: SE2.from_xy_theta(1.7e308, 1.7e308, np.pi / 4).inverse(),
     "bracket": lambda: bracket([1e200, 0.0, 0.0], [0.0, 0.0, 1e200]),
+    "SE2.cumprod": lambda: SE2.cumprod(SE2.from_xy_theta([1.7e308, 1.7e308], 0.0, 0.0)),
+    "interpolate": lambda: interpolate(SE2.identity(), SE2.from_xy_theta(1e308, 0.0, 0.0), 1e10),
+    "right_jacobian_inverse": lambda: right_jacobian_inverse([1e308, 0.0, 2 * np.pi - 1e-10]),
+    "left_jacobian_inverse": lambda: left_jacobian_inverse([0.0, 1e308, 2 * np.pi - 1e-10]),
 }
 
 

@@ -217,3 +217,59 @@ def test_link_index_to_hatton():
         link_index_to_hatton(4, 3)
     with pytest.raises(ValueError, match=r"argument 'n_links' must be an integer >= 3"):
         link_index_to_hatton(1, 2.0)
+
+
+# ---------------------------------------------------------------------- the convention switch
+@pytest.mark.parametrize("name", CONNECTED)
+def test_connection_in_hattons_convention_matches_the_converters(name, rng):
+    snake = CONNECTED[name]()
+    alpha_h = rng.uniform(-1.5, 1.5, size=(6, snake.n_joints))  # shapes in Hatton's convention
+    rates_h = rng.normal(size=alpha_h.shape)
+    A_h = snake.connection(alpha_h, convention="hatton")
+    np.testing.assert_allclose(A_h, connection_to_hatton(snake.connection(shape_from_hatton(alpha_h))), rtol=1e-14, atol=1e-15)
+    np.testing.assert_allclose(connection_from_hatton(A_h), snake.connection(shape_from_hatton(alpha_h)), rtol=1e-14, atol=1e-15)
+    np.testing.assert_allclose(snake.connection(alpha_h[0], convention="paper"), snake.connection(alpha_h[0]))
+    # xi = -A_h alpha_dot_h: the same body velocity of the same body frame
+    xi = snake.body_velocity(alpha_h, rates_h, convention="hatton")
+    np.testing.assert_allclose(xi, -np.einsum("kij,kj->ki", A_h, rates_h), rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(xi, snake.body_velocity(shape_from_hatton(alpha_h), shape_from_hatton(rates_h)), rtol=1e-14, atol=1e-14)
+
+
+def test_evaluating_at_a_shape_of_the_other_convention_is_the_mistake_the_switch_prevents():
+    snake = geomech.KinematicSnake([0.3, 0.25, 0.25, 0.2], wheels=(1, 3, 4))
+    alpha_h = np.array([0.4, -0.3, 0.7])
+    wrong = connection_to_hatton(snake.connection(alpha_h))  # Hatton's shape read as the paper's
+    assert np.abs(wrong - snake.connection(alpha_h, convention="hatton")).max() > 0.1
+
+
+@pytest.mark.parametrize("convention", ["Hatton", "sysplotter", "", None, 1, ("hatton",)])
+def test_unknown_convention_is_refused(convention):
+    snake = geomech.KinematicSnake.paper()
+    with pytest.raises(ValueError, match=r"KinematicSnake.connection: argument 'convention' must be 'paper' or 'hatton'"):
+        snake.connection([0.3, -0.2], convention=convention)
+    with pytest.raises(ValueError, match=r"KinematicSnake.body_velocity: argument 'convention' must be 'paper' or 'hatton'"):
+        snake.body_velocity([0.3, -0.2], [1.0, 0.0], convention=convention)
+
+
+def test_singular_shape_is_named_in_the_users_convention():
+    snake = geomech.KinematicSnake([0.6, 0.9, 1.1, 0.7], wheels=(1, 2, 4))
+    singular = [0.0, 0.3, -0.3]  # links 1, 2 and 4 parallel: alpha_1 = 0, alpha_2 + alpha_3 = 0
+    assert snake.is_singular(singular)
+    with pytest.raises(ValueError, match=r"contains 1 shape\(s\) on the singular set D = 0 \(first: alpha = \[-0\.3, 0\.3, 0\.0\]\)"):
+        snake.connection([[0.1, 0.2, 0.3], shape_to_hatton(singular)], convention="hatton")
+    A = snake.connection([[0.1, 0.2, 0.3], shape_to_hatton(singular)], singular="nan", convention="hatton")
+    assert np.all(np.isfinite(A[0])) and np.all(np.isnan(A[1]))
+    with pytest.raises(ValueError, match=r"body_velocity: .*first: alpha = \[-0\.3, 0\.3, 0\.0\]\).*simulate\(\) takes the limit"):
+        snake.body_velocity(shape_to_hatton(singular), [1.0, 0.0, 0.0], convention="hatton")
+
+
+def test_body_velocity_parts_are_the_connection_parts_applied(rng):
+    snake = geomech.KinematicSnake([0.7, 1.3, 0.9, 1.1], wheels=(1, 3, 4))
+    alpha = rng.uniform(-2.0, 2.0, (30, 3))
+    rates = rng.normal(size=alpha.shape)
+    num, det = snake.connection_parts(alpha)
+    n, d = snake.body_velocity_parts(alpha, rates)
+    np.testing.assert_array_equal(d, det)
+    np.testing.assert_allclose(n, np.einsum("kij,kj->ki", num, rates), rtol=1e-12, atol=1e-12)
+    n1, _ = snake.body_velocity_parts(alpha[0], rates)  # one shape, many rates: broadcast
+    np.testing.assert_allclose(n1, np.einsum("ij,kj->ki", num[0], rates), rtol=1e-12, atol=1e-12)

@@ -292,3 +292,182 @@ def test_bad_input_raises_clear_errors():
 def test_doctests_of_symbolic():
     failures, _ = doctest.testmod(symbolic, optionflags=doctest.NORMALIZE_WHITESPACE)
     assert failures == 0
+
+
+# ------------------------------------------------------------------ one argument convention
+#: Each function of a pose, called with the pose ``g``; ``h`` is a second pose.
+POSE_FUNCTIONS = {
+    "compose": lambda g: symbolic.compose(g, H),
+    "compose (h)": lambda g: symbolic.compose(H, g),
+    "inverse": symbolic.inverse,
+    "adjoint": symbolic.adjoint,
+    "TgLh": lambda g: symbolic.TgLh(g, H),
+    "TgLh (h)": lambda g: symbolic.TgLh(G, g),
+    "TgRh": lambda g: symbolic.TgRh(g, H),
+    "TeLg": symbolic.TeLg,
+    "TgLginv": symbolic.TgLginv,
+    "TeRg": symbolic.TeRg,
+    "TgRginv": symbolic.TgRginv,
+    "body_velocity": lambda g: symbolic.body_velocity(g, RATES),
+    "spatial_velocity": lambda g: symbolic.spatial_velocity(g, RATES),
+    "point_velocity": lambda g: symbolic.point_velocity(g, RATES, (u, v)),
+    "velocity_field": lambda g: symbolic.velocity_field(g, (wx, wy, wt), (u, v)),
+}
+#: Each function of a twist, called with the twist ``xi``.
+TWIST_FUNCTIONS = {
+    "hat": symbolic.hat,
+    "exp": symbolic.exp,
+    "exp_limit_omega_zero": symbolic.exp_limit_omega_zero,
+    "bracket": lambda xi: symbolic.bracket(xi, (u, v, b)),
+    "bracket (eta)": lambda xi: symbolic.bracket((u, v, b), xi),
+    "ad": symbolic.ad,
+    "velocity_field (xi_b)": lambda xi: symbolic.velocity_field(G, xi, (u, v)),
+    "body_velocity (g_dot)": lambda xi: symbolic.body_velocity(G, xi),
+}
+POSE_FORMS = {
+    "tuple": lambda p: tuple(p),
+    "list": lambda p: list(p),
+    "column": lambda p: sp.Matrix(p),
+    "row": lambda p: sp.Matrix([list(p)]),
+    "matrix": lambda p: symbolic.se2_matrix(*p),
+}
+TWIST_FORMS = {k: f for k, f in POSE_FORMS.items() if k != "matrix"}
+
+
+@pytest.mark.parametrize("form", [k for k in POSE_FORMS if k != "tuple"])
+@pytest.mark.parametrize("name", POSE_FUNCTIONS)
+def test_every_pose_argument_takes_coordinates_or_the_matrix(name, form):
+    fn = POSE_FUNCTIONS[name]
+    assert _zero(fn(POSE_FORMS[form](G)) - fn(G))
+
+
+@pytest.mark.parametrize("form", [k for k in TWIST_FORMS if k != "tuple"])
+@pytest.mark.parametrize("name", TWIST_FUNCTIONS)
+def test_every_twist_argument_takes_a_sequence_or_a_column(name, form):
+    fn = TWIST_FUNCTIONS[name]
+    xi = (wx, wy, wt)
+    assert _zero(fn(TWIST_FORMS[form](xi)) - fn(xi))
+
+
+def test_the_example_of_issue_15_adjoint_of_coordinates():
+    """``symbolic.adjoint`` took a Matrix only ("'tuple' object has no attribute 'inv'")."""
+    assert symbolic.adjoint(G) == _symbolic("adjoint")
+    assert symbolic.adjoint([0, 0, 0]) == sp.eye(3)
+
+
+T = sp.Symbol("t", real=True)
+#: A pose along a curve, as expressions of t (x = cos t, theta = t^2), and its rates.
+CURVE = (sp.cos(T), 3 * sp.sin(2 * T), T**2)
+CURVE_RATES = tuple(sp.diff(c, T) for c in CURVE)
+
+
+def _along_curve(m):
+    """A result in the plain symbols, evaluated on CURVE (the reference for expressions of t)."""
+    return sp.Matrix(m).subs(dict(zip(G + RATES, CURVE + CURVE_RATES)), simultaneous=True)
+
+
+@pytest.mark.parametrize("name", ["body_velocity", "spatial_velocity"])
+def test_velocities_of_expressions_of_t_differentiate_in_t(name):
+    fn = getattr(symbolic, name)
+    expected = _along_curve(_symbolic(name))
+    assert _zero(fn(CURVE) - expected)
+    assert _zero(fn(CURVE, t=T) - expected)
+    assert _zero(fn(CURVE, CURVE_RATES) - expected)                  # rates given
+    assert _zero(fn(symbolic.se2_matrix(*CURVE)) - expected)        # the matrix g(t)
+
+
+@pytest.mark.parametrize("name", ["body_velocity", "spatial_velocity"])
+def test_velocities_of_expressions_of_t_match_numeric(name):
+    f = sp.lambdify(T, getattr(symbolic, name)(CURVE), "numpy")
+    pose = sp.lambdify(T, sp.Matrix(CURVE), "numpy")
+    rates = sp.lambdify(T, sp.Matrix(CURVE_RATES), "numpy")
+    for tt in np.linspace(-2.0, 2.0, 7):
+        expected = getattr(velocities, name)(SE2.from_xy_theta(np.ravel(pose(tt))), np.ravel(rates(tt)))
+        np.testing.assert_allclose(np.ravel(f(tt)), expected, rtol=RTOL, atol=ATOL)
+
+
+@pytest.mark.parametrize("name", ["TgLh", "TgRh", "TeLg", "TgLginv", "TeRg", "TgRginv", "adjoint"])
+def test_functions_of_a_pose_take_expressions_of_t(name):
+    fn = POSE_FUNCTIONS[name]
+    assert _zero(fn(CURVE) - _along_curve(fn(G)))
+
+
+def test_point_velocity_of_expressions_of_t():
+    expected = _along_curve(symbolic.point_velocity(G, RATES, (u, v)))
+    assert _zero(symbolic.point_velocity(CURVE, None, (u, v)) - expected)
+    assert _zero(symbolic.point_velocity(CURVE, CURVE_RATES, (u, v)) - expected)
+    field = symbolic.velocity_field(CURVE, (wx, wy, wt), (u, v))
+    assert _zero(field - _along_curve(symbolic.velocity_field(G, (wx, wy, wt), (u, v))))
+
+
+def test_the_time_symbol_is_given_or_found():
+    a, s = sp.symbols("a s", real=True)
+    # several free symbols: the one named t is time
+    assert _zero(symbolic.body_velocity((a * T, 0, 0)) - sp.Matrix([a, 0, 0]))
+    # one free symbol, whatever its name, is time
+    assert _zero(symbolic.body_velocity((s**2, 0, 0)) - sp.Matrix([2 * s, 0, 0]))
+    assert _zero(symbolic.body_velocity((a * s, 0, 0), t=s) - sp.Matrix([a, 0, 0]))
+    assert symbolic.body_velocity((1, 2, 3)) == sp.zeros(3, 1)          # a constant pose
+    with pytest.raises(ValueError, match="'t'"):
+        symbolic.body_velocity((a * s, 0, 0))
+    with pytest.raises(TypeError, match="'t'"):
+        symbolic.spatial_velocity((a * s, 0, 0), t="s")
+
+
+BAD_POSES = {"a string": ("xyz", TypeError), "a 2x2 Matrix": (sp.eye(2), TypeError),
+             "2 entries": ((x, y), ValueError), "a number": (1.5, TypeError),
+             "non-sympy entries": ((x, "y", th), TypeError)}
+
+
+@pytest.mark.parametrize("bad", BAD_POSES)
+@pytest.mark.parametrize("name", POSE_FUNCTIONS)
+def test_a_wrong_pose_names_the_argument(name, bad):
+    value, exc = BAD_POSES[bad]
+    argument = "'h'" if "(h)" in name else "'g'"
+    with pytest.raises(exc, match=argument):
+        POSE_FUNCTIONS[name](value)
+
+
+BAD_TWISTS = {"a string": ("abc", TypeError), "a 3x3 Matrix": (sp.eye(3), TypeError),
+              "4 entries": ((1, 2, 3, 4), ValueError), "None": (None, TypeError)}
+TWIST_ARGUMENTS = {"bracket (eta)": "'eta'", "velocity_field (xi_b)": "'xi_b'"}
+
+
+@pytest.mark.parametrize("bad", BAD_TWISTS)
+@pytest.mark.parametrize("name", [k for k in TWIST_FUNCTIONS if k != "body_velocity (g_dot)"])
+def test_a_wrong_twist_names_the_argument(name, bad):
+    value, exc = BAD_TWISTS[bad]
+    with pytest.raises(exc, match=TWIST_ARGUMENTS.get(name, "'xi'")):
+        TWIST_FUNCTIONS[name](value)
+
+
+@pytest.mark.parametrize("bad", [b for b in BAD_TWISTS if b != "None"])
+def test_wrong_rates_name_the_argument(bad):
+    value, exc = BAD_TWISTS[bad]
+    for fn in (symbolic.body_velocity, symbolic.spatial_velocity):
+        with pytest.raises(exc, match="'g_dot'"):
+            fn(G, value)
+    with pytest.raises(exc, match="'g_dot'"):
+        symbolic.point_velocity(G, value, (u, v))
+
+
+def test_a_wrong_matrix_for_the_readers_names_the_argument():
+    for fn in (symbolic.vee, symbolic.coordinates, symbolic.pose_coordinates):
+        with pytest.raises(TypeError, match="'m'"):
+            fn(G)
+
+
+def test_lifted_actions_hold_h_fixed_even_when_it_shares_symbols_with_g():
+    """T_g L_h at h = g: the Jacobian in g with h held, then h set to g (not d(g g)/dg)."""
+    for name in ("TgLh", "TgRh"):
+        fn = getattr(symbolic, name)
+        assert _zero(fn(G, G) - _symbolic(name).subs(dict(zip(H, G)), simultaneous=True))
+
+
+def test_instantaneous_centre_takes_either_pose_and_expressions_of_t():
+    xi = (wx, wy, wt)
+    c = symbolic.instantaneous_centre(G, xi)
+    assert _zero(symbolic.instantaneous_centre(symbolic.se2_matrix(*G), xi) - c)
+    assert _zero(symbolic.instantaneous_centre(CURVE, xi) - _along_curve(c))
+    with pytest.raises(TypeError, match="instantaneous_centre: argument 'g'"):
+        symbolic.instantaneous_centre("xyz", xi)

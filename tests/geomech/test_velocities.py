@@ -221,7 +221,7 @@ def test_velocity_maps_are_inverse_pairs(rng):
     [
         (lambda: plotting.grid((1, 0, 0, 1), 3), ValueError, "'extent'"),
         (lambda: plotting.grid((0, 1, 0, 1), 1), ValueError, "'n'"),
-        (lambda: symbolic.velocity_field((1, 2, 3), (0, 0, 1), (0, 0)), ValueError, "'g_xyt'"),
+        (lambda: symbolic.velocity_field((1, 2), (0, 0, 1), (0, 0)), ValueError, "'g'"),
         (lambda: symbolic.ad((1, 2)), ValueError, "'xi'"),
         (lambda: symbolic.point_velocity(symbolic.pose_symbols(), (0, 0, 1), (0,)), ValueError, "'p'"),
     ],

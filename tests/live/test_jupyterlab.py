@@ -9,10 +9,13 @@ picked up by themselves):
 2. one headless JupyterLab (this venv's, on 127.0.0.1, a free port, a token, temporary
    config/data/runtime/settings/workspace folders, no news, no update check) serves the
    copies for the whole module, and is shut down at the end, also on failure;
-3. Debian's Chromium (/usr/bin/chromium, through Playwright) opens the notebook in a
-   workspace of its own, waits for the kernel to be idle, runs "Run All Cells"
+3. Debian's Chromium (/usr/bin/chromium, through Playwright) opens the notebook in
+   JupyterLab (``docmanager:open``), waits for its kernel to be idle, runs "Run All Cells"
    (JupyterLab's ``notebook:run-all-cells`` command) and waits until the kernel is idle
-   and no prompt shows ``[*]``;
+   and no prompt shows ``[*]``; then closes it and shuts its kernel down. JupyterLab is
+   loaded in the browser once and serves notebook after notebook (its start-up takes
+   longer than opening most chapters); after a notebook with a problem it is loaded anew,
+   so that no notebook inherits the state of a failed one;
 4. checks: every non-empty code cell ran, no cell has an error output or a traceback on
    stderr, no dialog is open, the page had no uncaught JavaScript exception and requested
    nothing outside 127.0.0.1 (other requests are aborted and listed);
@@ -38,7 +41,7 @@ import re
 import shutil
 import time
 from pathlib import Path
-from urllib.parse import quote, urlsplit
+from urllib.parse import urlsplit
 
 import pytest
 from playwright.sync_api import Error as PlaywrightError
@@ -55,6 +58,8 @@ WITHOUT_WIDGETS = {
     "book/computational_notes.ipynb": "benchmark tables generated from book/_generated/benchmarks.json",
     # its loops are explored with the gaits chapter's SnakeGaitExplorer, one chapter on
     "book/nonholonomy.ipynb": "worked examples and a figure; the loop explorer is the next chapter's",
+    # a guide for reusers: the library's API in six executed tasks, its figure drawn on plain axes
+    "book/using_geomech.ipynb": "worked examples of the library's API for reusers",
 }
 
 from chromium import LOCAL_HOSTS, LOCAL_SCHEMES  # noqa: E402  (tests/chromium.py; the browser fixture: tests/conftest.py)
@@ -85,6 +90,7 @@ JS_STATUS = f"""
   const out = {{
     app: !!app, panel: !!panel, ready: false, kernel: null,
     dialog: dialog ? dialog.innerText.slice(0, 600) : null, running: 0,
+    open: window.__geomech_open || null,
   }};
   if (!panel) return out;
   const sc = panel.sessionContext;
@@ -95,6 +101,31 @@ JS_STATUS = f"""
     .filter(e => e.textContent.includes("*")).length;
   return out;
 }}
+"""
+
+# Opens the notebook in the JupyterLab of the page, as a click in the file browser would
+# (JupyterLab's "docmanager:open" command; the notebook's kernel starts with it).
+JS_OPEN = """
+(path) => {
+  window.__geomech_open = null;
+  window.jupyterapp.commands.execute("docmanager:open", {path, factory: "Notebook"}).then(
+    () => { window.__geomech_open = {ok: true}; },
+    err => { window.__geomech_open = {error: String(err)}; });
+}
+"""
+
+# Closes the notebook's panel without the "save changes?" dialog (the copy is thrown away).
+JS_CLOSE = f"""
+(path) => {{
+  {_PANEL}
+  if (panel) {{ panel.dispose(); }}
+  return !!panel;
+}}
+"""
+
+# JupyterLab has started and restored its (empty) workspace.
+JS_LAB_STARTED = """
+async () => { await window.jupyterapp.restored; return true; }
 """
 
 # Records every error and stderr message of the kernel (including those caused by widget
@@ -176,7 +207,21 @@ JS_IMAGE_SRC = """
 }
 """
 
+# True once the widget's PNG differs from ``before`` or the kernel reported an error (a
+# traceback, or "SomeError" at the start of a line, as ERROR_TEXT below) after message
+# number ``seen``: a slider whose callback raised fails at once instead of waiting
+# ``redraw_s`` for a figure that will not come.
+JS_REDRAWN_OR_RAISED = f"""
+([el, before, seen]) => {{
+  const now = ({JS_IMAGE_SRC})(el);
+  if (now !== null && now !== before) return true;
+  return (window.__geomech_iopub || []).slice(seen)
+    .some(m => m.text.includes("Traceback") || /^\\w+Error\\b/m.test(m.text));
+}}
+"""
+
 ANSI = re.compile(r"\x1b\[[0-9;]*[A-Za-z]")
+ERROR_TEXT = re.compile(r"^\w+Error\b", re.M)
 
 
 def _bullets(items) -> str:
@@ -223,6 +268,16 @@ def lab(tmp_path_factory):
         server.stop()
 
 
+@pytest.fixture(scope="module")
+def lab_page(lab: LabServer, browser):
+    """JupyterLab in a Chromium page, shared by the module's notebooks (see :class:`LabPage`)."""
+    page = LabPage(lab, browser)
+    try:
+        yield page
+    finally:
+        page.discard()
+
+
 # -- the check ----------------------------------------------------------------------------
 
 
@@ -230,6 +285,9 @@ class _Recorder:
     """External requests (aborted) and uncaught JavaScript exceptions of one page."""
 
     def __init__(self) -> None:
+        self.clear()
+
+    def clear(self) -> None:
         self.external: list[str] = []
         self.page_errors: list[str] = []
         self.console_errors: list[str] = []
@@ -260,14 +318,63 @@ class _Recorder:
         self.page_errors.append(str(error)[:1000])
 
 
+class LabPage:
+    """One Chromium page with JupyterLab loaded, for the notebooks checked one after another.
+
+    :meth:`get` loads JupyterLab (an empty workspace of its own) the first time and after
+    :meth:`discard`, which a notebook with problems calls: the next notebook then starts in
+    a fresh JupyterLab. The recorder starts empty for each notebook.
+    """
+
+    def __init__(self, lab: LabServer, browser) -> None:
+        self.lab = lab
+        self.browser = browser
+        self.rec = _Recorder()
+        self.context = None
+        self.page = None
+        self.loads = 0
+
+    def get(self, timings: dict[str, float]):
+        if self.page is None:
+            t0 = time.monotonic()
+            self.loads += 1
+            context = self.browser.new_context(viewport={"width": 1400, "height": 1000})
+            context.set_default_timeout(TIMEOUT_MS)
+            context.route("**/*", self.rec.route)
+            page = context.new_page()
+            page.on("websocket", self.rec.on_websocket)
+            page.on("console", self.rec.on_console)
+            page.on("pageerror", self.rec.on_page_error)
+            self.context, self.page = context, page
+            try:
+                page.goto(f"{self.lab.url}/lab/workspaces/geomech-live-{self.loads}?token={self.lab.token}",
+                          wait_until="domcontentloaded")
+                page.wait_for_function("() => !!(window.jupyterapp && window.jupyterapp.shell)",
+                                       timeout=KERNEL_READY_S * 1000)
+                page.evaluate(JS_LAB_STARTED)
+            except PlaywrightError as exc:
+                raise AssertionError(f"JupyterLab did not start in the browser: {exc}") from exc
+            timings["jupyterlab start"] = time.monotonic() - t0
+        self.rec.clear()
+        return self.page
+
+    def discard(self) -> None:
+        context, self.context, self.page = self.context, None, None
+        if context is not None:
+            try:
+                context.close()
+            except PlaywrightError:
+                pass
+
+
 class LiveNotebook:
     """Opens one notebook in JupyterLab and runs the checks; ``problems`` lists failures."""
 
-    def __init__(self, lab: LabServer, browser, notebook: str, shots: Path | None = None,
+    def __init__(self, lab_page: LabPage, notebook: str, shots: Path | None = None,
                  redraw_s: float = REDRAW_S) -> None:
-        self.lab = lab
+        self.lab_page = lab_page
+        self.lab = lab_page.lab
         self.redraw_s = redraw_s
-        self.browser = browser
         self.notebook = notebook  # path relative to the server's root_dir
         self.shots = shots
         self.problems: list[str] = []
@@ -275,7 +382,7 @@ class LiveNotebook:
         self.widgets: list[dict] = []
         self.run_all_ok: bool | None = None
         self.view_count = 0
-        self.rec = _Recorder()
+        self.rec = lab_page.rec
 
     # small helpers
     def _status(self) -> dict:
@@ -293,6 +400,8 @@ class LiveNotebook:
             status = self._status()
             if status.get("dialog"):
                 raise AssertionError(f"{what}: JupyterLab shows a dialog:\n{status['dialog']}")
+            if (status.get("open") or {}).get("error"):
+                raise AssertionError(f"{what}: JupyterLab could not open it: {status['open']['error']}")
             if status.get("kernel") in {"dead", "autorestarting", "restarting"}:
                 raise AssertionError(f"{what}: the kernel is {status['kernel']}\n"
                                      f"server log:\n{self.lab.log_tail()}")
@@ -310,29 +419,23 @@ class LiveNotebook:
         return self.page.evaluate("() => window.__geomech_iopub || []")
 
     def run(self) -> "LiveNotebook":
-        context = self.browser.new_context(viewport={"width": 1400, "height": 1000})
-        context.set_default_timeout(TIMEOUT_MS)
-        context.route("**/*", self.rec.route)
-        self.page = page = context.new_page()
-        page.on("websocket", self.rec.on_websocket)
-        page.on("console", self.rec.on_console)
-        page.on("pageerror", self.rec.on_page_error)
         try:
+            self.page = self.lab_page.get(self.timings)
             self._open()
             self._run_all()
             self._check_cells()
             self._check_widgets()
             if self.shots:
-                page.screenshot(path=str(self.shots / "page.png"))
-        except AssertionError as exc:
+                self.page.screenshot(path=str(self.shots / "page.png"))
+        except (AssertionError, PlaywrightError) as exc:
             self.problems.append(str(exc))
-            if self.shots:
+            if self.shots and self.lab_page.page is not None:
                 try:
-                    page.screenshot(path=str(self.shots / "failure.png"))
+                    self.lab_page.page.screenshot(path=str(self.shots / "failure.png"))
                 except PlaywrightError:
                     pass
         finally:
-            context.close()
+            self._close()
             self.lab.shutdown_kernels()
         if self.rec.external:
             self.problems.append("requests that would leave this machine (blocked):\n"
@@ -342,14 +445,20 @@ class LiveNotebook:
         if self.problems and self.rec.console_errors:  # context for the failure, not a failure
             self.problems.append("(browser console errors:\n"
                                  + _bullets(self.rec.console_errors[:20]) + ")")
+        if self.problems:  # the next notebook starts in a fresh JupyterLab
+            self.lab_page.discard()
         return self
+
+    def _close(self) -> None:
+        try:
+            if self.lab_page.page is not None:
+                self.lab_page.page.evaluate(JS_CLOSE, self.notebook)
+        except PlaywrightError as exc:
+            self.problems.append(f"closing the notebook failed: {exc}")
 
     def _open(self) -> None:
         t0 = time.monotonic()
-        workspace = re.sub(r"[^A-Za-z0-9]+", "-", self.notebook).strip("-")
-        url = (f"{self.lab.url}/lab/workspaces/{workspace}/tree/{quote(self.notebook)}"
-               f"?token={self.lab.token}")
-        self.page.goto(url, wait_until="domcontentloaded")
+        self.page.evaluate(JS_OPEN, self.notebook)
         self._wait("opening the notebook and starting its kernel", KERNEL_READY_S,
                    lambda s: s["ready"] and s["kernel"] == "idle")
         self.page.evaluate(JS_LISTEN, self.notebook)
@@ -481,27 +590,22 @@ class LiveNotebook:
                                 f"(value {value_before})")
                 continue
             try:
-                self.page.wait_for_function(
-                    f"([el, before]) => {{ const now = ({JS_IMAGE_SRC})(el);"
-                    " return now !== null && now !== before; }",
-                    arg=[widget_el, src_before], timeout=self.redraw_s * 1000,
-                )
-                changed = True
+                self.page.wait_for_function(JS_REDRAWN_OR_RAISED, arg=[widget_el, src_before, n_iopub],
+                                            timeout=self.redraw_s * 1000)
             except PlaywrightError:
-                changed = False
+                pass
+            changed = self.page.evaluate(JS_IMAGE_SRC, widget_el) not in (None, src_before)
             src_before, settled = self._settle(widget_el)
             self.timings[f"redraw {w['index']}:{label}"] = time.monotonic() - t0
             messages = self._iopub()[n_iopub:]
-            errors = [m for m in messages
-                      if "Traceback" in m["text"] or re.search(r"^\w+Error\b", m["text"], re.M)]
-            if not changed:
-                said = errors or messages
+            errors = [m for m in messages if "Traceback" in m["text"] or ERROR_TEXT.search(m["text"])]
+            if errors:  # whether or not a figure came first
+                problems.append(f"{where}: moving {label!r} from {value_before} to {value_after} "
+                                f"raised in the kernel:\n" + _kernel_said(errors))
+            elif not changed:
                 problems.append(f"{where}: moving {label!r} from {value_before} to {value_after} "
                                 f"did not change the figure within {self.redraw_s:.0f} s"
-                                + ("; the kernel said:\n" + _kernel_said(said) if said else ""))
-            elif errors:
-                problems.append(f"{where}: moving {label!r} raised in the kernel:\n"
-                                + _kernel_said(errors))
+                                + ("; the kernel said:\n" + _kernel_said(messages) if messages else ""))
         if not moved:
             problems.append(f"{where}: none of its {sliders.count()} sliders is visible")
         if self.shots:
@@ -518,7 +622,7 @@ def test_toc_lists_notebooks() -> None:
 
 
 @pytest.mark.parametrize("notebook", NOTEBOOKS)
-def test_notebook_in_jupyterlab(notebook: str, lab: LabServer, browser) -> None:
+def test_notebook_in_jupyterlab(notebook: str, lab: LabServer, lab_page: LabPage) -> None:
     assert (ROOT / notebook).is_file(), f"{notebook} is listed (in _toc.yml) but does not exist"
     # Copy the notebook again now: chapters change while the suite runs.
     copy = lab.root_dir / notebook
@@ -529,7 +633,7 @@ def test_notebook_in_jupyterlab(notebook: str, lab: LabServer, browser) -> None:
     if os.environ.get("GEOMECH_SCREENSHOT_DIR"):
         shots = Path(os.environ["GEOMECH_SCREENSHOT_DIR"]) / "live" / Path(notebook).stem
         shots.mkdir(parents=True, exist_ok=True)
-    live = LiveNotebook(lab, browser, notebook, shots).run()
+    live = LiveNotebook(lab_page, notebook, shots).run()
     timings = ", ".join(f"{k} {v:.1f} s" for k, v in live.timings.items()
                         if not k.startswith("redraw"))
     print(f"{notebook}: {len(live.widgets)} widget(s); {timings}")
@@ -581,7 +685,7 @@ def _write_notebook(path: Path, *sources: str) -> None:
     nbformat.write(nb, path)
 
 
-def test_check_catches_broken_widget_and_failing_cell(lab: LabServer, browser) -> None:
+def test_check_catches_broken_widget_and_failing_cell(lab: LabServer, lab_page: LabPage) -> None:
     """The live check itself: a slider that does not redraw, one whose callback raises in
     the kernel, and a cell that raises must all be reported (a working slider must not)."""
     _write_notebook(lab.root_dir / "_selftest" / "broken_widget.ipynb", _BROKEN_WIDGET)
@@ -591,14 +695,14 @@ def test_check_catches_broken_widget_and_failing_cell(lab: LabServer, browser) -
 
     # 20 s for a working slider to redraw: a machine loaded by the rest of the suite has
     # taken more than 8 s; each of the broken sliders waits that long, once.
-    widget = LiveNotebook(lab, browser, "_selftest/broken_widget.ipynb", redraw_s=20).run()
+    widget = LiveNotebook(lab_page, "_selftest/broken_widget.ipynb", redraw_s=20).run()
     report = "\n".join(widget.problems)
     assert len(widget.widgets) == 1, report
     assert "'b' from 0.50 to" in report and "did not change the figure" in report, report
     assert "'c' from 0.50 to" in report and "selftest: c moved" in report, report
     assert "'a' from" not in report, report
 
-    cell = LiveNotebook(lab, browser, "_selftest/failing_cell.ipynb").run()
+    cell = LiveNotebook(lab_page, "_selftest/failing_cell.ipynb").run()
     report = "\n".join(cell.problems)
     assert "cell 1" in report and "selftest: this cell fails" in report, report
     assert "cell 2" in report and "did not run" in report, report

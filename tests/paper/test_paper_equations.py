@@ -235,12 +235,46 @@ def test_compare_simplify_numeric_and_shape():
     assert (ok, method) == (False, "shape")
 
 
-def test_compare_falls_back_to_numbers_when_simplify_is_skipped(monkeypatch):
-    th = paper.theta
+def test_compare_decides_trigonometric_identities_exactly(monkeypatch):
+    """Step 1 (expand, reduce modulo sin^2 + cos^2 = 1) needs no sympy.simplify."""
+    th, b = paper.theta, paper.beta
     monkeypatch.setattr(errata, "MAX_OPS_FOR_SIMPLIFY", -1)
+    monkeypatch.setattr(sp, "simplify", None)   # step 3 is never reached
     assert errata.compare(sp.sin(2 * th), 2 * sp.sin(th) * sp.cos(th)) == (True, "simplify", ())
-    ok, method, _ = errata.compare(sp.cos(th) ** 2, 1 - sp.sin(th) ** 2)
-    assert (ok, method) == (True, "numeric")
+    assert errata.compare(sp.cos(th) ** 2, 1 - sp.sin(th) ** 2) == (True, "simplify", ())
+    assert errata.compare(sp.cos(th + b) ** 3 / paper.x, (1 - sp.sin(th + b) ** 2) * sp.cos(th + b) / paper.x,
+                          ) == (True, "simplify", ())
+
+
+def test_compare_falls_back_to_simplify_then_to_numbers(monkeypatch):
+    """An identity outside step 1 (hyperbolic functions): simplify proves it, or numbers make it
+    probable; 30 digits are needed here, as float64 would see a spurious difference."""
+    z = paper.theta + 15
+    identity = (sp.cosh(z) ** 2 - sp.sinh(z) ** 2, sp.Integer(1))
+    assert errata.compare(*identity) == (True, "simplify", ())
+    monkeypatch.setattr(errata, "MAX_OPS_FOR_SIMPLIFY", -1)
+    assert errata.compare(*identity) == (True, "numeric", ())
+    monkeypatch.setattr(errata, "DIGITS", 15)
+    assert errata.compare(*identity)[0] is False
+
+
+def test_a_difference_at_one_point_is_a_difference():
+    x = paper.x
+    assert errata.compare(x, x + sp.Rational(1, 10**9)) == (False, "numeric", ("value",))
+    assert errata.compare(sp.Matrix([x, 2]), sp.Matrix([x, 2 + 10**-9])) == (False, "numeric", ("component 2",))
+
+
+def test_positive_symbols_are_drawn_positive():
+    """atan(1/d) = pi/2 - atan(d) holds for d > 0 only."""
+    for d, holds in ((sp.Symbol("d", positive=True), True), (sp.Symbol("d", real=True), False)):
+        assert errata.compare(sp.atan(1 / d), sp.pi / 2 - sp.atan(d))[0] is holds
+
+
+def test_every_equality_of_the_registry_is_proven():
+    """Equality at random points is only probable: no record relies on it (module docstring)."""
+    for eq in paper.equations():
+        v = errata.check(eq)
+        assert not (v.matches and v.method == "numeric"), eq.number
 
 
 def test_compare_rejects_bad_input():

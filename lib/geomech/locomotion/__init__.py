@@ -3,7 +3,8 @@
 * :mod:`geomech.locomotion.snake`: the model, ``KinematicSnake`` (link frames, Jacobians,
   Pfaffian constraints, the local connection ``xi = A(alpha) alpha_dot``);
 * :mod:`geomech.locomotion.reconstruction`: the motion along a gait, ``simulate`` and the
-  ``Trajectory`` it returns, with the singular crossings resolved;
+  ``Trajectory`` it returns, with the singular crossings resolved, and ``check_gait``, which
+  reports them (and the gait's consistency) before a simulation;
 * :mod:`geomech.locomotion.gaits`: closed loops in shape space (``FourierGait``,
   ``EllipseGait``, ``FunctionGait``, the paper's ``paper_gait``);
 * :mod:`geomech.locomotion.connection_fields`: connection vector fields, height functions
@@ -23,13 +24,15 @@ from geomech.locomotion.hatton import (
     shape_to_hatton,
 )
 from geomech.locomotion.snake import KinematicSnake
-from geomech.locomotion.reconstruction import Trajectory, simulate
+from geomech.locomotion.reconstruction import GaitCheck, Trajectory, check_gait, simulate
 from geomech.locomotion import connection_fields, gaits, hatton, reconstruction, snake
 
 __all__ = [
     "KinematicSnake",
     "Trajectory",
     "simulate",
+    "check_gait",
+    "GaitCheck",
     "Gait",
     "FourierGait",
     "EllipseGait",

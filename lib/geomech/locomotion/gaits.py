@@ -74,6 +74,13 @@ class Gait:
         """The exact shape velocity ``d alpha / dt`` (radians per second): shape ``t.shape + (n_shape,)``."""
         return self._alpha_dot(as_array(t, "t", where=f"{type(self).__name__}.alpha_dot"))
 
+    def sample(self, t) -> tuple[np.ndarray, np.ndarray]:
+        """``(alpha(t), alpha_dot(t))`` at once, as the reconstruction samples a gait (a Fourier series shares its sines)."""
+        return self._sample(as_array(t, "t", where=f"{type(self).__name__}.sample"))
+
+    def _sample(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        return self._alpha(t), self._alpha_dot(t)
+
     def _alpha(self, t: np.ndarray) -> np.ndarray:  # pragma: no cover - abstract
         raise NotImplementedError
 
@@ -123,22 +130,32 @@ class FourierGait(Gait):
         self.n_harmonics = (c.shape[1] - 1) // 2
         self.name = name or f"Fourier, {self.n_harmonics} harmonic(s), period {self.period:g} s"
 
-    def _phases(self, t):
-        w = 2.0 * np.pi / self.period
-        k = np.arange(1, self.n_harmonics + 1)
-        return w, k, np.multiply.outer(t, k * w)  # (..., K)
+    def _terms(self, t):
+        """``cos(k w t)``, ``sin(k w t)`` of shape ``(K, ...)`` and the frequencies ``k w``."""
+        kw = 2.0 * np.pi / self.period * np.arange(1, self.n_harmonics + 1)
+        phases = np.multiply.outer(kw, t)
+        return np.cos(phases), np.sin(phases), kw
 
-    def _alpha(self, t):
-        _, _, ph = self._phases(t)
-        a = self.coefficients[:, 1::2]  # (n, K)
-        b = self.coefficients[:, 2::2]
-        return self.coefficients[:, 0] + np.cos(ph) @ a.T + np.sin(ph) @ b.T
+    @staticmethod
+    def _series(a0, a, b, cos, sin):
+        """``a0 + a @ cos + b @ sin`` over the harmonics, computed joint by joint: shape ``(..., n_shape)``."""
+        k = cos.shape[0]
+        by_joint = a @ cos.reshape(k, -1) + b @ sin.reshape(k, -1) + a0[:, None]
+        return by_joint.T.reshape(cos.shape[1:] + a0.shape)
 
-    def _alpha_dot(self, t):
-        w, k, ph = self._phases(t)
-        a = self.coefficients[:, 1::2] * (k * w)
-        b = self.coefficients[:, 2::2] * (k * w)
-        return -np.sin(ph) @ a.T + np.cos(ph) @ b.T
+    def _alpha(self, t, terms=None):
+        cos, sin, _ = terms or self._terms(t)
+        c = self.coefficients
+        return self._series(c[:, 0], c[:, 1::2], c[:, 2::2], cos, sin)
+
+    def _alpha_dot(self, t, terms=None):
+        cos, sin, kw = terms or self._terms(t)
+        c = self.coefficients
+        return self._series(0.0 * c[:, 0], c[:, 2::2] * kw, -c[:, 1::2] * kw, cos, sin)
+
+    def _sample(self, t):
+        terms = self._terms(t)  # shared by alpha and alpha_dot
+        return self._alpha(t, terms), self._alpha_dot(t, terms)
 
 
 class EllipseGait(Gait):

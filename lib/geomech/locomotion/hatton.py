@@ -8,6 +8,12 @@ of link ``j`` relative to link ``j + 1``, and the local connection is written
 joint angles map by a reversal of their order, and the connection by a reversal of its
 columns and a change of sign.
 
+The converters are exported at top level (``geomech.shape_to_hatton``, ``shape_from_hatton``,
+``connection_to_hatton``, ``connection_from_hatton``, ``link_index_to_hatton``), and
+:meth:`KinematicSnake.connection(alpha, convention="hatton")
+<geomech.locomotion.snake.KinematicSnake.connection>` (and ``body_velocity``) applies them
+inside, so that a shape is never evaluated in the other convention by mistake.
+
 Example:
     >>> import numpy as np
     >>> shape_to_hatton([0.3, -0.2])

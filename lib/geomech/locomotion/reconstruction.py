@@ -12,13 +12,16 @@ and ``xi`` has a finite limit (a removable singularity: the paper's gait crosses
 diagonal ``alpha_1 = alpha_2`` so); otherwise the motion is infinite. :func:`simulate`
 
 * takes the limit where ``|D|`` is small (Lagrange extrapolation from nearby times),
-* locates every sign change of ``D`` between samples (regula falsi, Illinois variant) and
-  raises if the numerator does not vanish there (a pole),
+* locates every sign change of ``D`` between samples (inverse interpolation at Chebyshev
+  points, all at once) and raises if the numerator does not vanish there (a pole),
 * estimates its own error where ``|D|`` is small by step doubling (the RKMK4 solution with
   twice the step uses the same samples) and raises if a close pass by ``D = 0`` is not
   resolved, naming the time and the distance,
 * and checks the gait itself: finite real samples in ``|alpha_i| < pi``, ``alpha_dot``
   consistent with ``alpha`` (Simpson's rule on the samples), and periodicity.
+
+:func:`check_gait` runs the same checks on a gait and reports what it finds, removable
+crossings with their limits and poles alike, instead of refusing.
 
 Example:
     >>> import geomech
@@ -48,7 +51,8 @@ from geomech.locomotion.gaits import Gait
 from geomech.locomotion.snake import KinematicSnake
 from geomech.se2 import SE2
 
-__all__ = ["DEFAULT_STEPS_PER_PERIOD", "MAX_SAMPLES", "simulate", "body_velocity_along", "Trajectory"]
+__all__ = ["DEFAULT_STEPS_PER_PERIOD", "MAX_SAMPLES", "simulate", "body_velocity_along", "Trajectory", "check_gait",
+           "GaitCheck"]
 
 #: Default RKMK4 steps per gait period of :func:`simulate` (per 2 pi seconds for a
 #: non-periodic gait).
@@ -72,6 +76,8 @@ _ROUNDING = 8 * np.finfo(float).eps
 _NODES = np.array([-4.0, -3.0, -2.0, -1.0, 1.0, 2.0, 3.0, 4.0])
 # Lagrange weights of the value at 0 from those nodes: prod_{m != j} x_m / (x_m - x_j).
 _WEIGHTS = np.array([np.prod([xm / (xm - xj) for xm in _NODES if xm != xj]) for xj in _NODES])
+# The nine Chebyshev points of [0, 1], ends included: the nodes of a round of root location.
+_CHEBYSHEV = 0.5 - 0.5 * np.cos(np.pi * np.arange(9) / 8)
 
 
 @dataclasses.dataclass(eq=False, repr=False)
@@ -176,8 +182,7 @@ class Trajectory:
 def _gait_samples(gait: Gait, t: np.ndarray, n_joints: int, where: str, rates: bool = True):
     """``alpha(t)`` (and ``alpha_dot(t)``) checked: real, finite, the right shape, ``|alpha_i| < pi``."""
     out = []
-    for name, f in (("alpha", gait.alpha), ("alpha_dot", gait.alpha_dot))[: 2 if rates else 1]:
-        values = f(t)
+    for name, values in zip(("alpha", "alpha_dot"), gait.sample(t) if rates else (gait.alpha(t),)):
         if np.iscomplexobj(values):
             raise TypeError(f"{where}: argument 'gait' returned a complex {name}(t); expected real radians")
         values = np.asarray(values, dtype=float)
@@ -186,13 +191,12 @@ def _gait_samples(gait: Gait, t: np.ndarray, n_joints: int, where: str, rates: b
                 f"{where}: argument 'gait' returned {name}(t) of shape {values.shape} for t of shape "
                 f"{t.shape}; expected {t.shape + (n_joints,)}"
             )
-        bad = ~np.all(np.isfinite(values), axis=-1)
-        if bad.any():
+        if not np.isfinite(values).all():
+            bad = ~np.all(np.isfinite(values), axis=-1)
             raise ValueError(f"{where}: argument 'gait' returned a non-finite {name} at t = {t[np.argmax(bad)]:.12g}")
         out.append(values)
-    folded = np.any(np.abs(out[0]) >= np.pi, axis=-1)
-    if folded.any():
-        k = int(np.argmax(folded))
+    if (np.abs(out[0]) >= np.pi).any():
+        k = int(np.argmax(np.any(np.abs(out[0]) >= np.pi, axis=-1)))
         raise ValueError(
             f"{where}: argument 'gait' leaves the valid shape range |alpha_i| < pi (links folding onto "
             f"each other) at t = {t[k]:.12g}, alpha = {out[0][k].tolist()}"
@@ -200,42 +204,42 @@ def _gait_samples(gait: Gait, t: np.ndarray, n_joints: int, where: str, rates: b
     return out if rates else out[0]
 
 
-def _check_consistency(gait: Gait, t: np.ndarray, alpha: np.ndarray, alpha_dot: np.ndarray, where: str) -> None:
-    r"""``alpha_dot`` must integrate to ``alpha``: Simpson's rule on the samples (every half step).
+def _rate_mismatch(t: np.ndarray, alpha: np.ndarray, alpha_dot: np.ndarray):
+    r"""How far ``alpha_dot`` is from the derivative of ``alpha``: ``(rise, Simpson, allowed total)`` per step.
 
-    Over each step ``alpha(t_{n+1}) - alpha(t_n)`` is compared with Simpson's rule on
-    ``alpha_dot`` at ``t_n, t_n + h/2, t_{n+1}``. For an exact derivative the mismatch is
-    Simpson's error, far below the trapezoid-minus-Simpson difference (the error estimate of
-    the cruder rule), which is the tolerance; a wrong derivative misses by ``O(1)``.
+    Over each step (samples every half step) ``alpha(t_{n+1}) - alpha(t_n)`` is compared with
+    Simpson's rule on ``alpha_dot`` at ``t_n, t_n + h/2, t_{n+1}``. For an exact derivative the
+    mismatch is Simpson's error, far below the trapezoid-minus-Simpson difference (the error
+    estimate of the cruder rule), which is the allowance; a wrong derivative misses by ``O(1)``.
     """
     h = t[2] - t[0]
-    rise = alpha[2::2] - alpha[:-2:2]
-    simpson = h / 6.0 * (alpha_dot[:-2:2] + 4.0 * alpha_dot[1::2] + alpha_dot[2::2])
-    trapezoid = h / 2.0 * (alpha_dot[:-2:2] + alpha_dot[2::2])
-    mismatch = np.abs(rise - simpson).sum()
-    allowed = 10.0 * np.abs(trapezoid - simpson).sum() + 1e-9 * (np.abs(rise).sum() + h * np.abs(alpha_dot).sum())
-    if mismatch > allowed:
-        k = int(np.argmax(np.abs(rise - simpson).sum(axis=-1)))
+    a, ad = np.ascontiguousarray(alpha.T), np.ascontiguousarray(alpha_dot.T)  # one row per joint
+    rise = a[:, 2::2] - a[:, :-2:2]
+    simpson = h / 6.0 * (ad[:, :-2:2] + 4.0 * ad[:, 1::2] + ad[:, 2::2])
+    trapezoid = h / 2.0 * (ad[:, :-2:2] + ad[:, 2::2])
+    allowed = 10.0 * np.abs(trapezoid - simpson).sum() + 1e-9 * (np.abs(rise).sum() + h * np.abs(ad).sum())
+    return rise, simpson, float(allowed)
+
+
+def _check_consistency(t: np.ndarray, alpha: np.ndarray, alpha_dot: np.ndarray, where: str) -> None:
+    """Refuse a gait whose ``alpha_dot`` does not integrate to its ``alpha`` (:func:`_rate_mismatch`)."""
+    rise, simpson, allowed = _rate_mismatch(t, alpha, alpha_dot)
+    mismatch = np.abs(rise - simpson).sum(axis=0)
+    if mismatch.sum() > allowed:
+        k = int(np.argmax(mismatch))
         raise ValueError(
             f"{where}: argument 'gait' has an alpha_dot that is not the derivative of its alpha: over "
-            f"[{t[2 * k]:.6g}, {t[2 * k + 2]:.6g}] alpha changes by {np.round(rise[k], 9).tolist()} but "
-            f"alpha_dot integrates to {np.round(simpson[k], 9).tolist()}"
+            f"[{t[2 * k]:.6g}, {t[2 * k + 2]:.6g}] alpha changes by {np.round(rise[:, k], 9).tolist()} "
+            f"but alpha_dot integrates to {np.round(simpson[:, k], 9).tolist()}"
         )
 
 
-def _check_periodic(gait: Gait, t0: float, n_joints: int, where: str, a=None) -> None:
-    """A gait declared periodic must return to its shape: ``alpha(t0 + T) = alpha(t0)``.
-
-    ``a``: the samples ``alpha(t0), alpha(t0 + T)`` if already computed.
-    """
+def _periodicity(gait: Gait, t0: float, n_joints: int, where: str, a=None) -> tuple[np.ndarray, bool]:
+    """``(alpha(t0 + T) - alpha(t0), whether that is zero to 1e-9)``; ``a``: the two samples, if known."""
     if a is None:
         a = _gait_samples(gait, np.array([t0, t0 + gait.period]), n_joints, where, rates=False)
-    drift = float(np.abs(a[1] - a[0]).max())
-    if drift > 1e-9 * (1.0 + float(np.abs(a).max())):
-        raise ValueError(
-            f"{where}: argument 'gait' declares period {gait.period!r} but alpha(t0 + period) - alpha(t0) = "
-            f"{np.round(a[1] - a[0], 12).tolist()} at t0 = {t0!r}; it is not periodic"
-        )
+    drift = a[1] - a[0]
+    return drift, float(np.abs(drift).max()) <= 1e-9 * (1.0 + float(np.abs(a).max()))
 
 
 # ---------------------------------------------------------------------- xi along the gait
@@ -248,8 +252,11 @@ def _ratio(unit: KinematicSnake, gait: Gait, t: np.ndarray, where: str):
     """``(alpha, alpha_dot, numerator alpha_dot, D, |numerator| |alpha_dot|)`` at times ``t``."""
     a, ad = _gait_samples(gait, t, unit.n_joints, where)
     num, det = unit.connection_parts(a)
-    size = np.linalg.norm(num, axis=(-2, -1)) * np.linalg.norm(ad, axis=-1) + 1e-300
+    size = np.sqrt(np.einsum("...ij,...ij->...", num, num) * np.einsum("...j,...j->...", ad, ad)) + 1e-300
     return a, ad, np.einsum("...ij,...j->...i", num, ad), det, size
+
+
+_CHECK_FIRST = "check_gait(snake, gait) reports every meeting with D = 0 before a simulation"
 
 
 def _limits(unit, gait, tk: np.ndarray, nk, dk, sk, time_scale: float, where: str) -> np.ndarray:
@@ -282,74 +289,108 @@ def _limits(unit, gait, tk: np.ndarray, nk, dk, sk, time_scale: float, where: st
     if pole.any():
         raise ValueError(
             f"{where}: argument 'gait' meets the singular set D = 0 near t = {tk[pole][0]:.12g} with a shape velocity "
-            "that the concurrent wheel axles forbid; the body velocity A(alpha) alpha_dot is infinite there"
+            f"that the concurrent wheel axles forbid; the body velocity A(alpha) alpha_dot is infinite there. {_CHECK_FIRST}"
         )
     return values
 
 
 def _xi_samples(unit, gait, t: np.ndarray, time_scale: float, where: str):
     """``(alpha, alpha_dot, xi, D)`` at times ``t`` (1-D), in units of the length scale."""
-    a, ad, n, det, size = _ratio(unit, gait, t, where)
+    a, ad = _gait_samples(gait, t, unit.n_joints, where)
+    n, det = unit.body_velocity_parts(a, ad)
     near = np.abs(det) < _NEAR_REL
     xi = n / np.where(near, 1.0, det)[:, None]
     if near.any():
-        xi[near] = _limits(unit, gait, t[near], n[near], det[near], size[near], time_scale, where)
+        _, _, nk, dk, sk = _ratio(unit, gait, t[near], where)
+        xi[near] = _limits(unit, gait, t[near], nk, dk, sk, time_scale, where)
     return a, ad, xi, det
 
 
-def _locate_sign_changes(unit, gait, lo, hi, d_lo, d_hi, time_scale: float, where: str) -> np.ndarray:
-    """Roots of ``D(t)`` in the brackets ``[lo, hi]`` (``d_lo d_hi < 0``), all at once.
+def _inverse_interpolation(d: np.ndarray) -> np.ndarray:
+    r"""The weights of the value at ``D = 0`` of the polynomial through ``(D_j, f_j)``, a row of ``D_j`` per bracket.
 
-    Regula falsi with the Illinois modification (the kept end's value is halved when the
-    same end is kept twice), safeguarded by bisection; a bracket is closed when it is
-    narrower than ``1e-12 time_scale`` (or a few ulps) or ``|D|`` at the new point is at the
-    level of rounding (``D`` is in units of the length scale, of order 1): a handful of
-    evaluations of ``D``.
+    Lagrange's basis at 0, ``l_j(0) = prod_{m != j} D_m / (D_m - D_j)``: with ``f_j = t_j`` it is
+    the root of ``D(t)`` (inverse interpolation), with ``f_j`` the numerator its value there.
+    Equal ``D_j`` give inf or NaN: an estimate that is rejected.
     """
-    kept = np.zeros(lo.shape, dtype=int)  # +1: hi was replaced last, -1: lo was
-    for _ in range(100):
-        open_ = hi - lo > np.maximum(1e-12 * time_scale, 4.0 * np.spacing(np.maximum(np.abs(lo), np.abs(hi))))
-        if not open_.any():
-            break
+    j = np.arange(d.shape[-1])
+    factors = d[:, None, :] / (d[:, None, :] - d[:, :, None])
+    factors[:, j, j] = 1.0
+    return factors.prod(axis=-1)
+
+
+def _locate_sign_changes(unit, gait, lo, hi, time_scale: float, where: str):
+    r"""Roots of ``D(t)`` in the brackets ``[lo, hi]`` (``D`` changes sign), all at once.
+
+    Each round samples every open bracket at the nine Chebyshev points of ``[lo, hi]`` (one
+    evaluation for all brackets) and reads the root off the polynomial through the points
+    ``(D_j, t_j)`` taken as ``t(D)``, at ``D = 0`` (inverse interpolation); the same through
+    every other point is its error estimate. A bracket of a fine grid closes in one round;
+    where the two differ by more than ``1e-13 time_scale``, the bracket shrinks to the first
+    pair of points with a sign change (to at most a fifth) and is sampled again.
+
+    Returns:
+        ``(roots, numerator alpha_dot at the roots, |numerator| |alpha_dot| there)``: the
+        numerator interpolated through the same points, its size the largest at them.
+    """
+    roots, n_root, size = np.empty(lo.shape), np.empty(lo.shape + (3,)), np.empty(lo.shape)
+    todo, tol = np.arange(lo.shape[0]), 1e-13 * time_scale
+    while todo.size:
+        t = lo[:, None] + (hi - lo)[:, None] * _CHEBYSHEV
+        _, _, n, d, s = _ratio(unit, gait, t.reshape(-1), where)
+        n, d, s = n.reshape(t.shape + (3,)), d.reshape(t.shape), s.reshape(t.shape)
         with np.errstate(divide="ignore", invalid="ignore"):
-            x = hi - d_hi * (hi - lo) / (d_hi - d_lo)
-        x = np.where((lo < x) & (x < hi), x, 0.5 * (lo + hi))
-        d_x = np.zeros(lo.shape)
-        d_x[open_] = unit.constraint_determinant(_gait_samples(gait, x[open_], unit.n_joints, where, rates=False))
-        on = open_ & (np.abs(d_x) <= _ROUNDING)  # D is zero to rounding: x is the root
-        left = open_ & ~on & ((d_x > 0) == (d_hi > 0))  # the root is in [lo, x]
-        right = open_ & ~on & ~left
-        d_lo = np.where(left & (kept == 1), 0.5 * d_lo, d_lo)
-        d_hi = np.where(right & (kept == -1), 0.5 * d_hi, d_hi)
-        hi, d_hi = np.where(left | on, x, hi), np.where(left, d_x, d_hi)
-        lo, d_lo = np.where(right | on, x, lo), np.where(right, d_x, d_lo)
-        kept = np.where(left, 1, np.where(right, -1, kept))
-    return 0.5 * (lo + hi)
+            weights = _inverse_interpolation(d)
+            root = (weights * t).sum(axis=-1)
+            error = np.abs(root - (_inverse_interpolation(d[:, ::2]) * t[:, ::2]).sum(axis=-1))
+        narrow = hi - lo <= np.maximum(tol, 4.0 * np.spacing(np.abs(hi)))  # or a few floats apart
+        done = narrow | ((error <= tol) & (lo <= root) & (root <= hi))
+        root[narrow], weights[narrow] = lo[narrow], np.eye(9)[0]
+        roots[todo[done]] = root[done]
+        n_root[todo[done]] = np.einsum("kj,kji->ki", weights[done], n[done])
+        size[todo[done]] = s[done].max(axis=-1)
+        rows = np.nonzero(~done)[0]
+        k = np.argmax((d[rows, :-1] > 0) != (d[rows, 1:] > 0), axis=-1)
+        lo, hi, todo = t[rows, k], t[rows, k + 1], todo[rows]
+    return roots, n_root, size
 
 
-def _crossings(unit, gait, t: np.ndarray, det: np.ndarray, time_scale: float, where: str) -> np.ndarray:
-    """Times where ``D`` changes sign between samples; raise where the crossing is a pole.
+def _crossings(unit, gait, t: np.ndarray, det: np.ndarray, time_scale: float, where: str):
+    """Times where ``D`` changes sign between or at samples, and which of them are poles.
 
-    A sample on ``D = 0`` (to rounding) is a root already checked by :func:`_limits`; a sign
-    change between samples is located and its numerator checked here.
+    A sample on ``D = 0`` (to rounding) with a sign change across it, or at either end, is a
+    root; a sign change between samples is located (:func:`_locate_sign_changes`). A root is a
+    pole where the numerator ``adj(omega_xi) b`` does not vanish with ``D`` (relative to its size).
+
+    Returns:
+        ``(times, pole)``, sorted by time.
     """
     s = np.where(np.abs(det) <= _ROUNDING, 0.0, np.sign(det))
     between = np.nonzero(s[:-1] * s[1:] < 0)[0]
     on = np.nonzero((s[1:-1] == 0) & (s[:-2] * s[2:] < 0))[0] + 1
-    located = _locate_sign_changes(unit, gait, t[between], t[between + 1], det[between], det[between + 1],
-                                   time_scale, where)
-    if located.size:
-        a, ad, n, _, size = _ratio(unit, gait, located, where)
-        ratio = np.linalg.norm(n, axis=-1) / size
-        if np.any(ratio > _POLE_REL):
-            k = int(np.argmax(ratio))
-            raise ValueError(
-                f"{where}: argument 'gait' crosses the singular set D = 0 at t = {located[k]:.12g}, alpha = "
-                f"{np.round(a[k], 12).tolist()} with alpha_dot = {np.round(ad[k], 12).tolist()}, which the "
-                "concurrent wheel axles forbid; the body velocity A(alpha) alpha_dot is infinite there (a pole, "
-                "not a removable singularity)"
-            )
-    return np.sort(np.concatenate([located, t[on]]))
+    on = np.concatenate([[0] if s[0] == 0 else [], on, [len(s) - 1] if s[-1] == 0 else []]).astype(int)  # ends too
+    times, ratio = [np.empty(0)], [np.empty(0)]
+    if between.size:
+        located, n_at, size = _locate_sign_changes(unit, gait, t[between], t[between + 1], time_scale, where)
+        times.append(located), ratio.append(np.linalg.norm(n_at, axis=-1) / size)
+    if on.size:
+        _, _, n_on, _, size_on = _ratio(unit, gait, t[on], where)
+        times.append(t[on]), ratio.append(np.linalg.norm(n_on, axis=-1) / size_on)
+    times, ratio = np.concatenate(times), np.concatenate(ratio)
+    order = np.argsort(times)
+    return times[order], ratio[order] > _POLE_REL
+
+
+def _refuse_poles(gait, times, pole, where: str) -> None:
+    if pole.any():
+        tk = times[pole][0]
+        a, ad = gait.alpha(tk), gait.alpha_dot(tk)
+        raise ValueError(
+            f"{where}: argument 'gait' crosses the singular set D = 0 at t = {tk:.12g}, alpha = "
+            f"{np.round(a, 12).tolist()} with alpha_dot = {np.round(ad, 12).tolist()}, which the concurrent "
+            "wheel axles forbid; the body velocity A(alpha) alpha_dot is infinite there (a pole, not a removable "
+            f"singularity). {_CHECK_FIRST}"
+        )
 
 
 def _check_close_passes(t, xi, det, om, where: str) -> None:
@@ -365,7 +406,7 @@ def _check_close_passes(t, xi, det, om, where: str) -> None:
     if pairs == 0:
         return
     window = np.abs(det[: 4 * pairs + 1])
-    close = np.minimum(window[:-1].reshape(pairs, 4).min(axis=-1), window[4::4]) < _CLOSE_REL
+    close = np.minimum.reduce([window[k:4 * pairs:4] for k in range(4)] + [window[4::4]]) < _CLOSE_REL
     if not close.any():
         return
     j = np.nonzero(close)[0]
@@ -392,8 +433,7 @@ def body_velocity_along(snake: KinematicSnake, gait: Gait, t) -> np.ndarray:
     times of ``t`` every sign change of ``D`` is located and refused if it is a pole.
 
     Args:
-        snake: a snake with a connection (three wheels).
-        gait: a gait with ``n_shape = N - 1``.
+        snake: a snake with three wheels; gait: a gait with ``n_shape = N - 1``;
         t: increasing times ``(K,)``.
 
     Returns:
@@ -413,7 +453,7 @@ def body_velocity_along(snake: KinematicSnake, gait: Gait, t) -> np.ndarray:
     unit = _unit_snake(snake)
     time_scale = gait.period if gait.period is not None else 1.0
     _, _, xi, det = _xi_samples(unit, gait, tt, time_scale, where)
-    _crossings(unit, gait, tt, det, time_scale, where)
+    _refuse_poles(gait, *_crossings(unit, gait, tt, det, time_scale, where), where)
     return xi * np.array([snake.length_scale, snake.length_scale, 1.0])
 
 
@@ -480,14 +520,13 @@ def simulate(snake: KinematicSnake, gait: Gait, periods=1, steps_per_period: int
     Solves ``g_dot = g hat(xi)``, ``xi = A(alpha(t)) alpha_dot(t)`` (paper eqs. (37), (119))
     with RKMK4 (:mod:`geomech.integrators`), the body velocity sampled at every half step.
     Where ``|D|`` is small ``xi`` is the limit along the gait; sign changes of ``D`` between
-    samples are located by regula falsi (Illinois variant) and refused if they are poles; a
-    close pass by ``D = 0`` that the steps do not resolve (step-doubling error estimate
-    above 1e-6 of the motion) is refused, naming the time and the distance. A gait that
-    touches ``D = 0`` tangentially between two samples is found only through that estimate.
+    samples are located (inverse interpolation at Chebyshev points) and refused if they are
+    poles (:func:`check_gait` reports them beforehand); a close pass by ``D = 0`` that the
+    steps do not resolve (step-doubling error estimate above 1e-6 of the motion; a tangential
+    touch between two samples shows only there) is refused, naming the time and the distance.
     The gait is checked at the samples: real, finite, ``|alpha_i| < pi``, ``alpha_dot``
-    consistent with ``alpha`` (Simpson's rule), and ``alpha(t0 + period) = alpha(t0)``.
-    For a periodic gait ``t0`` is reduced modulo the period (the same phase, exactly), so
-    ``Trajectory.t`` starts at ``fmod(t0, period)``.
+    consistent with ``alpha`` (Simpson's rule), ``alpha(t0 + period) = alpha(t0)``. For a
+    periodic gait ``t0`` is reduced modulo the period, so ``Trajectory.t`` starts at ``fmod(t0, period)``.
 
     Args:
         snake: a :class:`~geomech.locomotion.snake.KinematicSnake` with three wheels.
@@ -497,9 +536,8 @@ def simulate(snake: KinematicSnake, gait: Gait, periods=1, steps_per_period: int
         steps_per_period: RKMK4 steps per period (default ``DEFAULT_STEPS_PER_PERIOD`` = 512,
             final-pose error ~1e-12 for the paper's gait).
         g0: the body frame's initial pose (identity by default).
-        t0: start time.
-        duration: simulate ``[t0, t0 + duration]`` instead of whole periods (required for a
-            non-periodic gait).
+        t0, duration: start time; simulate ``[t0, t0 + duration]`` instead of whole periods
+            (required for a non-periodic gait).
         steps: number of steps when ``duration`` is given (default ``steps_per_period`` per
             ``2 pi`` seconds).
 
@@ -524,14 +562,20 @@ def simulate(snake: KinematicSnake, gait: Gait, periods=1, steps_per_period: int
     unit = _unit_snake(snake)
     time_scale = gait.period if gait.period is not None else 1.0
     alpha, alpha_dot, xi, det = _xi_samples(unit, gait, t_all, time_scale, where)
-    _check_consistency(gait, t_all, alpha, alpha_dot, where)
+    _check_consistency(t_all, alpha, alpha_dot, where)
     if gait.period is not None:
         one_period = 2 * steps_per_period  # the sample index of t0 + period, if simulated
         known = alpha[[0, one_period]] if duration >= gait.period and one_period < alpha.shape[0] else None
         if known is not None and t_all[one_period] != t0 + gait.period:
             known = None
-        _check_periodic(gait, t0, snake.n_joints, where, known)
-    crossings = _crossings(unit, gait, t_all, det, time_scale, where)
+        drift, periodic = _periodicity(gait, t0, snake.n_joints, where, known)
+        if not periodic:
+            raise ValueError(
+                f"{where}: argument 'gait' declares period {gait.period!r} but alpha(t0 + period) - alpha(t0) = "
+                f"{np.round(drift, 12).tolist()} at t0 = {t0!r}; it is not periodic"
+            )
+    crossings, pole = _crossings(unit, gait, t_all, det, time_scale, where)
+    _refuse_poles(gait, crossings, pole, where)
     om = rkmk4_increments(xi[0:-1:2], xi[1::2], xi[2::2], h)
     _check_close_passes(t_all, xi, det, om, where)
     scale = np.array([snake.length_scale, snake.length_scale, 1.0])
@@ -540,3 +584,125 @@ def simulate(snake: KinematicSnake, gait: Gait, periods=1, steps_per_period: int
                       alpha_dot=alpha_dot[0::2], xi=xi[0::2] * scale, periods=n_periods,
                       steps_per_period=steps_per_period if gait.period is not None else None,
                       singular_crossings=crossings)
+
+
+# ---------------------------------------------------------------------- check_gait
+@dataclasses.dataclass(frozen=True, eq=False, repr=False)
+class GaitCheck:
+    r"""What :func:`check_gait` found (seconds, radians; ``print`` it for a report).
+
+    Attributes:
+        gait, snake: what was checked; t0, duration: the time window.
+        crossings: times ``(K,)`` where the gait meets ``D = 0``; alpha_at_crossings: ``(K, N - 1)``.
+        removable: ``(K,)``: the body velocity has a finite limit there (else a pole, which
+            :func:`simulate` refuses); limits: ``(K, 3)`` those limits (NaN at a pole).
+        closest_distance, closest_time: elsewhere, the smallest local minimum of ``|D|`` along
+            the samples (in length scales) and its time; NaN if there is none.
+        rate_error, rate_error_time: the largest ``|alpha(t + h) - alpha(t) - Simpson's rule on
+            alpha_dot| / h`` over the steps (rad/s) and where; rates_consistent: within the allowance.
+        period: the declared period or ``None``; periodicity_error: ``max |alpha(t0 + period) - alpha(t0)|``;
+            periodic: whether that is zero to :func:`simulate`'s tolerance (``None`` without a period).
+    """
+
+    gait: str
+    snake: str
+    t0: float
+    duration: float
+    crossings: np.ndarray
+    alpha_at_crossings: np.ndarray
+    removable: np.ndarray
+    limits: np.ndarray
+    closest_distance: float
+    closest_time: float
+    rate_error: float
+    rate_error_time: float
+    rates_consistent: bool
+    period: object
+    periodicity_error: object
+    periodic: object
+
+    def __post_init__(self):
+        for arr in (self.crossings, self.alpha_at_crossings, self.removable, self.limits):
+            arr.setflags(write=False)
+
+    @property
+    def ok(self) -> bool:
+        """Whether :func:`simulate` accepts the gait (no pole, consistent rates, periodic if it says so)."""
+        return bool(self.removable.all()) and self.rates_consistent and self.periodic is not False
+
+    def summary(self) -> str:
+        """The report, one finding a line."""
+        lines = [f"check_gait: {self.gait} on {self.snake}, t in [{self.t0:.6g}, {self.t0 + self.duration:.6g}]",
+                 f"  alpha_dot {'agrees with' if self.rates_consistent else 'is NOT the derivative of'} alpha: largest "
+                 f"mismatch {self.rate_error:.3g} rad/s near t = {self.rate_error_time:.6g}"]
+        if self.period is not None:
+            lines.append(f"  periodic: {'yes' if self.periodic else 'NO'}, period {self.period:.6g} s, "
+                         f"|alpha(t0 + period) - alpha(t0)| = {self.periodicity_error:.3g} rad")
+        lines.append(f"  meets D = 0: {len(self.crossings)} time(s)")
+        lines += [f"    t = {t:.9g}, alpha = {(np.round(a, 6) + 0.0).tolist()}: " + (  # + 0.0: no -0.0
+                  f"removable, xi -> {(np.round(xi, 6) + 0.0).tolist()}" if ok else "POLE: the body velocity is infinite")
+                  for t, a, ok, xi in zip(self.crossings, self.alpha_at_crossings, self.removable, self.limits)]
+        lines.append(f"  closest approach otherwise: |D| = {self.closest_distance:.3g} length scales at t = "
+                     f"{self.closest_time:.6g}" if np.isfinite(self.closest_distance) else "  no other approach to D = 0")
+        return "\n".join(lines + [f"  simulate() {'accepts' if self.ok else 'refuses'} it"])
+
+    __repr__ = summary
+
+
+def check_gait(snake: KinematicSnake, gait: Gait, samples: int = 1024, *, t0: float = 0.0,
+               duration: float | None = None) -> GaitCheck:
+    r"""Check a gait on a snake before simulating it: where it meets ``D = 0``, and how.
+
+    Runs :func:`simulate`'s own checks on ``samples`` equal intervals of one period from ``t0``
+    (or of ``[t0, t0 + duration]``) and reports instead of refusing: every meeting with
+    ``D = 0``, removable (the numerator of :meth:`~geomech.locomotion.snake.KinematicSnake.body_velocity_parts` vanishes
+    too; the limit of ``xi``) or a pole; the closest approach elsewhere (where a touch between
+    two samples shows); whether ``alpha_dot`` integrates to ``alpha``; periodicity. ``D = 0``
+    where the wheeled links' axles are concurrent or parallel (:mod:`geomech.locomotion.snake`):
+    at the straight shape, at arc shapes, and twice a period along any gait with
+    ``alpha(t + T/2) = -alpha(t)`` (a zero-mean serpenoid), generically at a pole.
+
+    Args:
+        snake: a :class:`~geomech.locomotion.snake.KinematicSnake` with three wheels.
+        gait: a :class:`~geomech.locomotion.gaits.Gait` with ``n_shape = N - 1``.
+        samples: sample intervals (at least 2, rounded up to an even number).
+        t0, duration: the window (``duration`` required for a non-periodic gait).
+
+    Example:
+        >>> import geomech
+        >>> report = check_gait(geomech.KinematicSnake.paper(), geomech.paper_gait())
+        >>> report.crossings.shape, bool(report.removable.all()), report.ok
+        ((2,), True, True)
+    """
+    where = "check_gait"
+    _check_model(snake, gait, where)
+    steps = (positive_integer(samples, "samples", minimum=2, where=where) + 1) // 2
+    t0, duration, steps, _, _ = _time_grid(gait, 1, steps, t0, duration, None if duration is None else steps, where)
+    t = t0 + 0.5 * duration / steps * np.arange(2 * steps + 1)
+    unit, time_scale = _unit_snake(snake), gait.period if gait.period is not None else 1.0
+    alpha, alpha_dot = _gait_samples(gait, t, snake.n_joints, where)
+    det = unit.constraint_determinant(alpha)
+    times, pole = _crossings(unit, gait, t, det, time_scale, where)
+    limits = np.full(times.shape + (3,), np.nan)
+    if (~pole).any():
+        _, _, nk, dk, sk = _ratio(unit, gait, times[~pole], where)
+        limits[~pole] = _limits(unit, gait, times[~pole], nk, dk, sk, time_scale, where)
+    # local minima of |D| with no sign change beside them; a window of one period wraps around
+    wraps = gait.period is not None and duration == gait.period
+    d = np.concatenate([det[-2:-1] if wraps else [-np.inf], det, det[1:2] if wraps else [-np.inf]])
+    size, sign = np.abs(d), np.sign(d)
+    minima = np.nonzero((size[1:-1] <= size[:-2]) & (size[1:-1] <= size[2:]) & (sign[:-2] == sign[1:-1])
+                        & (sign[1:-1] == sign[2:]) & (size[1:-1] > _ROUNDING))[0]
+    k = minima[np.argmin(size[1:-1][minima])] if minima.size else None
+    rise, simpson, allowed = _rate_mismatch(t, alpha, alpha_dot)
+    mismatch = np.abs(rise - simpson).sum(axis=0)
+    worst = int(np.argmax(mismatch))
+    drift, periodic = (None, None) if gait.period is None else _periodicity(gait, t0, snake.n_joints, where)
+    return GaitCheck(
+        gait=gait.name, snake=repr(snake), t0=float(t0), duration=float(duration), crossings=times,
+        alpha_at_crossings=gait.alpha(times), removable=~pole,
+        limits=limits * np.array([snake.length_scale, snake.length_scale, 1.0]),
+        closest_distance=math.nan if k is None else float(size[k + 1]), closest_time=math.nan if k is None else float(t[k]),
+        rate_error=float(mismatch[worst] / (t[2] - t[0])), rate_error_time=float(t[2 * worst + 1]),
+        rates_consistent=bool(mismatch.sum() <= allowed), period=gait.period,
+        periodicity_error=None if drift is None else float(np.abs(drift).max()), periodic=periodic)

@@ -45,11 +45,20 @@ The determinant ``D = det omega_xi`` vanishes exactly when the three axle lines 
 concurrent (or all parallel): then a rotation about their common point (or a translation
 across them) is allowed with the shape frozen, and ``A`` has a pole. For the paper's snake
 ``D = (L/2) (sin a1 - sin a2 + sin(a1 - a2)) = 2 L sin((a1 - a2)/2) cos(a1/2) cos(a2/2)``,
-zero on the diagonal ``a1 = a2`` (the snake lies on a circular arc). Along a gait that
-crosses the diagonal with ``alpha_dot_1 + alpha_dot_2 = 0`` (the paper's gait does), the
-numerator vanishes too and the motion stays finite: the reconstruction of the motion
+zero on the diagonal ``a1 = a2`` (the snake lies on a circular arc). For ``N`` links (all
+tested): ``D``, the determinant of the axle lines' coordinates, does not depend on the body
+link, only on the joints from the first to the last wheeled link; it vanishes at the straight
+shape of every snake and wherever the wheeled links are parallel, at every arc shape (links
+that are chords of one circle, ``alpha_i = +-(asin(L_i/2R) + asin(L_{i+1}/2R))``: the axles
+meet at its centre), and ``D(-alpha) = -D(alpha)``, so a gait with ``alpha(t + T/2) = -alpha(t)``
+(a zero-mean serpenoid) meets ``D = 0`` at least twice a period. Where a gait crosses ``D = 0``
+with a shape velocity the axles allow (the paper's gait does: ``alpha_dot_1 + alpha_dot_2 = 0``
+on the diagonal) the numerator vanishes too and the motion stays finite: the reconstruction
 (:mod:`geomech.locomotion.reconstruction`, behind :meth:`KinematicSnake.simulate`) takes the
-limit; where the numerator does not vanish the motion is infinite and it raises.
+limit; elsewhere (generically) the motion is infinite and it raises;
+:func:`~geomech.locomotion.reconstruction.check_gait` tells the two apart beforehand.
+``convention="hatton"`` switches :meth:`KinematicSnake.connection` and ``body_velocity`` to
+Hatton and Choset's convention.
 """
 
 from __future__ import annotations
@@ -59,6 +68,7 @@ import math
 import numpy as np
 
 from geomech._validate import as_array, broadcast_batch, is_real_number, require_se2
+from geomech.locomotion.hatton import connection_to_hatton, shape_from_hatton
 from geomech.se2 import SE2
 
 __all__ = ["KinematicSnake"]
@@ -67,30 +77,42 @@ __all__ = ["KinematicSnake"]
 _SINGULAR_REL = 1e-13
 
 
+def _hatton(convention, where: str) -> bool:
+    """Whether ``convention`` is ``"hatton"`` (``"paper"``: False); anything else is refused."""
+    if not isinstance(convention, str) or convention not in ("paper", "hatton"):
+        raise ValueError(f"KinematicSnake.{where}: argument 'convention' must be 'paper' or 'hatton', got {convention!r}")
+    return convention == "hatton"
+
+
 def _translation(a) -> SE2:
     """``T(a)``: the translation by ``a`` along ``x``."""
     a = np.asarray(a, dtype=float)
     return SE2.from_xy_theta(a, np.zeros_like(a), np.zeros_like(a))
 
 
-def _cramer(omega: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    r"""Cramer's rule for ``omega_xi xi = -omega_alpha alpha_dot``: ``(numerator, D)``.
+def _cross(u, v) -> tuple:
+    """``u x v`` for 3-vectors given as triples of arrays (the component formulas)."""
+    return (u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0])
 
-    With the rows ``r0, r1, r2`` of ``omega_xi`` (the first three columns of ``omega``), the
-    adjugate's columns are the cross products ``r1 x r2, r2 x r0, r0 x r1``, so
-    ``omega_xi adj(omega_xi) = D I`` with ``D = r0 . (r1 x r2)``, and
-    ``A = numerator / D`` with ``numerator = -adj(omega_xi) omega_alpha``.
 
-    Args:
-        omega: three Pfaffian rows, shape ``(..., 3, N + 2)``.
+def _cramer(rows) -> tuple:
+    r"""Cramer's rule for ``omega_xi xi = b``: the adjugate's columns and ``D = det omega_xi``.
 
-    Returns:
-        ``(numerator, D)`` of shapes ``(..., 3, N - 1)`` and ``(...)``.
+    With the rows ``r0, r1, r2`` of ``omega_xi`` (triples of arrays), the adjugate's columns are
+    ``r1 x r2, r2 x r0, r0 x r1``, so ``omega_xi adj = D I`` with ``D = r0 . (r1 x r2)``, and
+    ``xi = adj b / D``.
     """
-    r0, r1, r2 = omega[..., 0, :3], omega[..., 1, :3], omega[..., 2, :3]
-    adjugate = np.stack([np.cross(r1, r2), np.cross(r2, r0), np.cross(r0, r1)], axis=-1)
-    det = np.einsum("...i,...i->...", r0, adjugate[..., :, 0])
-    return -adjugate @ omega[..., 3:], det
+    r0, r1, r2 = rows
+    columns = (_cross(r1, r2), _cross(r2, r0), _cross(r0, r1))
+    return columns, r0[0] * columns[0][0] + r0[1] * columns[0][1] + r0[2] * columns[0][2]
+
+
+def _adjugate_times(columns, b) -> list:
+    """``adj(omega_xi) @ b``, ``b`` given per constraint row (an array, or None for zero): its three components."""
+    terms = [(column, bk) for column, bk in zip(columns, b) if bk is not None]
+    if not terms:  # a joint outside the wheeled links moves none of them
+        return [np.zeros(np.shape(columns[0][0]))] * 3
+    return [sum(column[i] * bk for column, bk in terms) for i in range(3)]
 
 
 class KinematicSnake:
@@ -226,28 +248,28 @@ class KinematicSnake:
             for i in range(1, self._n)
         ]
 
-    def _link_centres(self, a: np.ndarray, L: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        r"""Headings ``(..., N)`` and centres ``(..., N, 2)`` of the links in the body frame.
+    def _chain(self, a: np.ndarray, L=None) -> tuple:
+        r"""``(theta, cos theta, sin theta, x, y)`` of the links in the body frame (lists over the links).
 
-        The joint rule ``g_i = g_{i+1} T(L_{i+1}/2) R(alpha_i) T(L_i/2)`` multiplied out, with
-        ``e(theta) = (cos theta, sin theta)``: in front of the body link
-        ``theta_i = theta_{i+1} + alpha_i`` and ``p_i = p_{i+1} + (L_{i+1}/2) e(theta_{i+1}) + (L_i/2) e(theta_i)``;
-        behind it ``theta_i = theta_{i-1} - alpha_{i-1}`` and
-        ``p_i = p_{i-1} - (L_{i-1}/2) e(theta_{i-1}) - (L_i/2) e(theta_i)``; ``theta_b = 0``, ``p_b = 0``.
+        The joint rule ``g_i = g_{i+1} T(L_{i+1}/2) R(alpha_i) T(L_i/2)`` multiplied out, outward
+        from ``theta_b = 0``, ``p_b = 0``, with ``e(theta) = (cos theta, sin theta)``: in front of
+        the body ``theta_i = theta_{i+1} + alpha_i``, ``p_i = p_{i+1} + (L_{i+1}/2) e(theta_{i+1}) +
+        (L_i/2) e(theta_i)``; behind it the same with ``i - 1`` for ``i + 1`` and minus signs. The
+        centres ``p_i = (x_i, y_i)`` only if the lengths ``L`` are given.
         """
         n, b = self._n, self._body
-        theta = np.zeros(a.shape[:-1] + (n,))
-        for i in range(b - 1, 0, -1):  # 1-based link i sits at index i - 1
-            theta[..., i - 1] = theta[..., i] + a[..., i - 1]
-        for i in range(b + 1, n + 1):
-            theta[..., i - 1] = theta[..., i - 2] - a[..., i - 2]
-        half = 0.5 * L[:, None] * np.stack([np.cos(theta), np.sin(theta)], axis=-1)  # (L_i/2) e(theta_i)
-        p = np.zeros(theta.shape + (2,))
-        for i in range(b - 1, 0, -1):
-            p[..., i - 1, :] = p[..., i, :] + half[..., i, :] + half[..., i - 1, :]
-        for i in range(b + 1, n + 1):
-            p[..., i - 1, :] = p[..., i - 2, :] - half[..., i - 2, :] - half[..., i - 1, :]
-        return theta, p
+        zero = np.zeros(a.shape[:-1])
+        theta, c, s, x, y = ([zero] * n for _ in range(5))
+        c[b - 1] = zero + 1.0
+        for i in [*range(b - 1, 0, -1), *range(b + 1, n + 1)]:
+            k, m = i - 1, (i if i < b else i - 2)  # indices of link i and of its neighbour towards the body
+            sign = 1.0 if i < b else -1.0
+            theta[k] = theta[m] + sign * a[..., min(k, m)]  # joint min(k, m) + 1 joins the two
+            c[k], s[k] = np.cos(theta[k]), np.sin(theta[k])
+            if L is not None:
+                x[k] = x[m] + sign * 0.5 * L[m] * c[m] + sign * 0.5 * L[k] * c[k]
+                y[k] = y[m] + sign * 0.5 * L[m] * s[m] + sign * 0.5 * L[k] * s[k]
+        return theta, c, s, x, y
 
     def relative_link_poses(self, alpha) -> SE2:
         r"""The pose of every link centre ``g_i`` in the body frame ``g_b``.
@@ -261,8 +283,8 @@ class KinematicSnake:
         Returns:
             ``SE2`` of batch shape ``(..., N)``.
         """
-        theta, p = self._link_centres(self._shape(alpha, "relative_link_poses"), self._lengths)
-        return SE2.from_xy_theta(p[..., 0], p[..., 1], theta)
+        theta, _, _, x, y = self._chain(self._shape(alpha, "relative_link_poses"), self._lengths)
+        return SE2.from_xy_theta(np.stack(x, axis=-1), np.stack(y, axis=-1), np.stack(theta, axis=-1))
 
     def link_poses(self, alpha, g_body: SE2 | None = None) -> SE2:
         r"""World poses of the link centres ``g_1..g_N``: ``g_i = g_body (g_b^-1 g_i)``.
@@ -334,14 +356,9 @@ class KinematicSnake:
         Returns:
             shape ``(..., N, 3, N + 2)``; columns ``(xi_x, xi_y, xi_theta, alpha_dot_1, ...)``.
         """
-        return self._jacobians(self._shape(alpha, "body_jacobians"), self._lengths)
-
-    def _jacobians(self, a: np.ndarray, L: np.ndarray) -> np.ndarray:
-        """:meth:`body_jacobians` for validated shapes ``a`` and link lengths ``L``."""
+        a, L, n, b = self._shape(alpha, "body_jacobians"), self._lengths, self._n, self._body
         K = self._joint_transforms(a, L)
-        n, b = self._n, self._body
-        batch = a.shape[:-1]
-        J = np.zeros(batch + (n, 3, n + 2))
+        J = np.zeros(a.shape[:-1] + (n, 3, n + 2))
         J[..., b - 1, :, :3] = np.eye(3)
         for i in range(b - 1, 0, -1):
             J[..., i - 1, :, :] = K[i - 1].inverse().adjoint() @ J[..., i, :, :]
@@ -385,12 +402,15 @@ class KinematicSnake:
         Returns:
             shape ``(..., n_wheels, N + 2)``; ``(..., N, N + 2)`` with the default wheels.
         """
-        rows = self._unit_pfaffian(self._shape(alpha, "pfaffian"))
+        xi_rows, alpha_rows = self._unit_rows(self._shape(alpha, "pfaffian"))
+        zero = np.zeros(xi_rows[0][0].shape)
+        rows = np.stack([np.stack([*r, *(zero + k.get(j, 0.0) for j in range(self.n_joints))], axis=-1)
+                         for r, k in zip(xi_rows, alpha_rows)], axis=-2)
         rows[..., 2:] *= self._scale
         return rows
 
-    def _unit_pfaffian(self, a: np.ndarray) -> np.ndarray:
-        r"""The Pfaffian rows of this snake measured in units of :attr:`length_scale`.
+    def _unit_rows(self, a: np.ndarray) -> tuple[list, list]:
+        r"""The Pfaffian rows of this snake in units of :attr:`length_scale`, entry by entry.
 
         The wheel of link ``i`` (heading ``theta_i``, centre ``p_i``, axle ``(-sin, cos)(theta_i)``)
         forbids any velocity of ``p_i`` along its axle. A body twist ``(v, omega)`` moves ``p_i``
@@ -398,30 +418,57 @@ class KinematicSnake:
         about the joint's point ``q_j`` at rate ``+alpha_dot_j`` (in front of the body) or
         ``-alpha_dot_j`` (behind it). Along the axle that gives the row
 
-            (-sin theta_i, cos theta_i, p_i . e_i | k_j = +-(p_i - q_j) . e_i),   e_i = e(theta_i)
+            (-sin theta_i, cos theta_i, m_i = p_i . e_i | k_j = +-(p_i - q_j) . e_i),   e_i = e(theta_i)
 
-        (``k_j = 0`` for joints not between link ``i`` and the body): the ``y`` row of
-        :meth:`body_jacobians` for link ``i`` (tested).
+        (``k_j = 0`` for joints not between link ``i`` and the body; the ``y`` row of
+        :meth:`body_jacobians`, tested), both projections onto link ``i`` of the chain towards the
+        body: ``k_j = L_i/2 + sum_m L_m cos(theta_m - theta_i)`` over the links between link ``i``
+        and joint ``j``, ``m_i = +-(the same up to the body link + (L_b/2) cos(theta_b - theta_i))``.
+        Per wheel: ``(-sin, cos, m)`` and a dict ``{joint index: k_j}`` of the nonzero ``k_j``.
         """
-        theta, p = self._link_centres(a, self._unit_lengths)
-        e = np.stack([np.cos(theta), np.sin(theta)], axis=-1)
-        q = p[..., :-1, :] - 0.5 * self._unit_lengths[:-1, None] * e[..., :-1, :]  # joint j: rear end of link j
-        rows = np.zeros(a.shape[:-1] + (len(self._wheels), self._n + 2))
-        for r, i in enumerate(self._wheels):
-            e_i, p_i = e[..., i - 1, :], p[..., i - 1, :]
-            rows[..., r, 0], rows[..., r, 1] = -e_i[..., 1], e_i[..., 0]
-            rows[..., r, 2] = np.einsum("...k,...k->...", p_i, e_i)
-            joints = range(i, self._body) if i < self._body else range(self._body, i)
-            sign = 1.0 if i < self._body else -1.0
-            for j in joints:  # 1-based joint j at index j - 1
-                rows[..., r, 3 + j - 1] = sign * np.einsum("...k,...k->...", p_i - q[..., j - 1, :], e_i)
-        return rows
+        _, c, s, _, _ = self._chain(a)
+        L, body = self._unit_lengths, self._body - 1
+        xi_rows, alpha_rows = [], []
+        for w in (i - 1 for i in self._wheels):
+            step = 1 if w < body else -1  # towards the body link
+            lever, k = 0.5 * L[w], {}
+            if w != body:
+                k[min(w, w + step)] = lever  # the joint at link i's own end
+            for link in range(w + step, body, step):  # the links in between: + L_m cos(theta_m - theta_i)
+                lever = lever + L[link] * (c[link] * c[w] + s[link] * s[w])
+                k[min(link, link + step)] = lever
+            m = 0.0 * c[w] if w == body else step * (lever + 0.5 * L[body] * (c[body] * c[w] + s[body] * s[w]))
+            xi_rows.append((-s[w], c[w], m))
+            alpha_rows.append(k)
+        return xi_rows, alpha_rows
 
-    def _unit_parts(self, alpha, where: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """``(alpha, numerator, D)`` of Cramer's rule in units of :attr:`length_scale`."""
+    def _unit_parts(self, a: np.ndarray, where: str) -> tuple:
+        """``(adjugate columns, alpha rows, D)`` of Cramer's rule, in units of :attr:`length_scale`."""
         self._require_connection(where)
-        a = self._shape(alpha, where)
-        return (a,) + _cramer(self._unit_pfaffian(a))
+        xi_rows, alpha_rows = self._unit_rows(a)
+        columns, det = _cramer(xi_rows)
+        return columns, alpha_rows, det
+
+    def _unit_velocity(self, a: np.ndarray, ad: np.ndarray, where: str) -> tuple:
+        """``(adj(omega_xi) b, D)`` with ``b = -omega_alpha alpha_dot``, in units of :attr:`length_scale`."""
+        columns, alpha_rows, det = self._unit_parts(a, where)
+        b = [-sum(kj * ad[..., j] for j, kj in k.items()) if k else None for k in alpha_rows]
+        return _adjugate_times(columns, b), det
+
+    def _numerator(self, columns, alpha_rows) -> list:
+        """The three rows of ``-adj(omega_xi) omega_alpha``, column by column: shapes ``(..., N - 1)``."""
+        by_column = [_adjugate_times(columns, [-k[j] if j in k else None for k in alpha_rows]) for j in range(self.n_joints)]
+        return [np.stack([column[i] for column in by_column], axis=-1) for i in range(3)]
+
+    def _rescaled(self, where: str, rows, det: np.ndarray, axis: int) -> tuple:
+        """The numerator's rows stacked at ``axis`` and ``D``, in the snake's units (lengths squared, lengths)."""
+        s = self._scale
+        if not np.finfo(float).tiny <= s * s <= np.finfo(float).max:
+            raise ValueError(
+                f"KinematicSnake.{where}: the numerator scales as length_scale**2 = {s:.3g}**2, "
+                "outside the float64 range; use connection() or body_velocity(), which are invariant under scaling"
+            )
+        return np.stack([s * s * rows[0], s * s * rows[1], s * rows[2]], axis=axis), s * det
 
     def _require_connection(self, where: str) -> None:
         if self.has_connection:
@@ -460,14 +507,19 @@ class KinematicSnake:
                 float64 (links longer than about 1e154 or shorter than about 1e-154; the
                 connection itself, :meth:`connection`, has no such limit).
         """
-        _, num, det = self._unit_parts(alpha, "connection_parts")
-        s = self._scale
-        if not np.finfo(float).tiny <= s * s <= np.finfo(float).max:
-            raise ValueError(
-                f"KinematicSnake.connection_parts: the numerator scales as length_scale**2 = {s:.3g}**2, "
-                "outside the float64 range; use connection(), which is invariant under scaling"
-            )
-        return num * np.array([s * s, s * s, s])[:, None], s * det
+        columns, alpha_rows, det = self._unit_parts(self._shape(alpha, "connection_parts"), "connection_parts")
+        return self._rescaled("connection_parts", self._numerator(columns, alpha_rows), det, -2)
+
+    def body_velocity_parts(self, alpha, alpha_dot) -> tuple[np.ndarray, np.ndarray]:
+        r"""Numerator and denominator of the body velocity, ``xi = numerator / D``: shapes ``(..., 3)``, ``(...)``.
+
+        Cramer's rule on ``omega_xi xi = b``, ``b = -omega_alpha alpha_dot``: ``numerator =
+        adj(omega_xi) b = connection_parts(alpha)[0] @ alpha_dot``. Along a gait through ``D = 0``
+        the body velocity has a finite limit exactly where it vanishes too (removable).
+        ``alpha`` and ``alpha_dot``: ``(..., N - 1)``, broadcast.
+        """
+        a, ad = self._shape_and_rate(alpha, alpha_dot, "body_velocity_parts")
+        return self._rescaled("body_velocity_parts", *self._unit_velocity(a, ad, "body_velocity_parts"), -1)
 
     def constraint_determinant(self, alpha) -> np.ndarray:
         r"""``D(alpha) = det(omega_xi)``, the determinant of the constraints on the body velocity.
@@ -475,7 +527,8 @@ class KinematicSnake:
         For the paper's snake (equal lengths ``L``) it is ``(L/2)`` times the paper's ``D``
         of eq. (120): ``(L/2)(sin a1 - sin a2 + sin(a1 - a2))``. It vanishes exactly where
         the three wheel axles' lines are concurrent or parallel (it equals the determinant
-        of the axle lines' coordinates ``[x_i^T, x_i . p_i]``).
+        of the axle lines' coordinates ``[x_i^T, x_i . p_i]``); see the module docstring for
+        where that happens.
 
         Args:
             alpha: joint angles ``(..., N - 1)``.
@@ -483,7 +536,7 @@ class KinematicSnake:
         Returns:
             shape ``(...)``, in units of length.
         """
-        return self._scale * self._unit_parts(alpha, "constraint_determinant")[2]
+        return self._scale * self._unit_parts(self._shape(alpha, "constraint_determinant"), "constraint_determinant")[2]
 
     def is_singular(self, alpha, tol: float = 1e-9) -> np.ndarray:
         r"""Whether ``|D(alpha)| <= tol * length_scale`` (for the paper's snake: ``|D_paper| <= tol``).
@@ -497,9 +550,9 @@ class KinematicSnake:
         """
         if not is_real_number(tol) or not tol >= 0:
             raise ValueError(f"KinematicSnake.is_singular: argument 'tol' must be a non-negative number, got {tol!r}")
-        return np.abs(self._unit_parts(alpha, "is_singular")[2]) <= tol
+        return np.abs(self._unit_parts(self._shape(alpha, "is_singular"), "is_singular")[2]) <= tol
 
-    def connection(self, alpha, singular: str = "raise") -> np.ndarray:
+    def connection(self, alpha, singular: str = "raise", convention: str = "paper") -> np.ndarray:
         r"""The local connection ``A(alpha)`` with ``xi = A(alpha) alpha_dot`` (paper eq. (119)).
 
         ``A = -omega_xi^-1 omega_alpha``, solved by Cramer's rule for every shape of a grid
@@ -508,36 +561,57 @@ class KinematicSnake:
         not depend on the size.
 
         Args:
-            alpha: joint angles ``(..., N - 1)``.
+            alpha: joint angles ``(..., N - 1)``, in the given ``convention``.
             singular: ``"raise"`` (default): a ValueError if a shape is singular;
                 ``"nan"``: return NaN there (explicit opt-in, e.g. for plotting a field on a
                 grid that contains the diagonal).
+            convention: ``"paper"`` (default), or ``"hatton"``: ``alpha`` in Hatton and Choset's
+                rear-to-front order and their ``A_h``, ``xi = -A_h alpha_dot_h``, returned
+                (:mod:`geomech.locomotion.hatton`'s converters applied inside).
 
         Returns:
             shape ``(..., 3, N - 1)``.
 
         Raises:
-            ValueError: a singular shape with ``singular="raise"``, or a snake without
-                exactly three wheels.
+            ValueError: a singular shape with ``singular="raise"``, an unknown ``singular``
+                or ``convention``, or a snake without exactly three wheels.
         """
-        if singular not in ("raise", "nan"):
+        if not isinstance(singular, str) or singular not in ("raise", "nan"):
             raise ValueError(f"KinematicSnake.connection: argument 'singular' must be 'raise' or 'nan', got {singular!r}")
-        a, num, det = self._unit_parts(alpha, "connection")
-        bad = np.abs(det) <= _SINGULAR_REL
-        if bad.any() and singular == "raise":
-            first = a[bad][0] if a.ndim > 1 else a
-            raise ValueError(
-                "KinematicSnake.connection: argument 'alpha' contains "
-                f"{int(np.count_nonzero(bad))} shape(s) on the singular set D = 0 (first: "
-                f"alpha = {np.round(first, 12).tolist()}), where the wheel axles are concurrent "
-                "and A(alpha) is infinite; pass singular='nan' to mask them"
-            )
+        hatton = _hatton(convention, "connection")
+        a = self._shape(alpha, "connection")
+        a = shape_from_hatton(a) if hatton else a
+        columns, alpha_rows, det = self._unit_parts(a, "connection")
+        bad = self._singular(a, det, "connection", hatton, "pass singular='nan' to mask them", singular == "nan")
+        x, y, theta = self._numerator(columns, alpha_rows)
         with np.errstate(divide="ignore", invalid="ignore"):
-            A = num / det[..., None, None]
+            A = np.stack([self._scale * x, self._scale * y, theta], axis=-2) / det[..., None, None]
+        A[bad] = 0.0
+        A = connection_to_hatton(A) if hatton else A
         A[bad] = np.nan
-        return A * np.array([self._scale, self._scale, 1.0])[:, None]
+        return A
 
-    def body_velocity(self, alpha, alpha_dot) -> np.ndarray:
+    def _singular(self, a, det, where: str, hatton: bool, hint: str, allow: bool) -> np.ndarray:
+        """The shapes with ``|D| <= 1e-13`` length scales; raise naming the first unless ``allow``."""
+        bad = np.abs(det) <= _SINGULAR_REL
+        if bad.any() and not allow:
+            first = (a[bad][0] if a.ndim > 1 else a)[::-1 if hatton else 1]
+            raise ValueError(
+                f"KinematicSnake.{where}: argument 'alpha' contains {int(np.count_nonzero(bad))} shape(s) on the "
+                f"singular set D = 0 (first: alpha = {np.round(first, 12).tolist()}), where the wheel axles are "
+                f"concurrent or parallel and A(alpha) is infinite; {hint}"
+            )
+        return bad
+
+    def _shape_and_rate(self, alpha, alpha_dot, where: str) -> tuple[np.ndarray, np.ndarray]:
+        """``alpha`` and ``alpha_dot`` checked and broadcast to one batch shape."""
+        a, ad = self._shape(alpha, where), self._shape(alpha_dot, where, "alpha_dot")
+        if a.shape == ad.shape:
+            return a, ad
+        shape = broadcast_batch({"alpha": a.shape[:-1], "alpha_dot": ad.shape[:-1]}, where=f"KinematicSnake.{where}")
+        return np.broadcast_to(a, shape + a.shape[-1:]), np.broadcast_to(ad, shape + ad.shape[-1:])
+
+    def body_velocity(self, alpha, alpha_dot, convention: str = "paper") -> np.ndarray:
         r"""``xi = A(alpha) alpha_dot`` (paper eq. (119)), shape ``(..., 3)``.
 
         On the singular set the body velocity is not determined by ``(alpha, alpha_dot)``
@@ -546,14 +620,18 @@ class KinematicSnake:
         :meth:`simulate` takes the limit.
 
         Args:
-            alpha: joint angles ``(..., N - 1)``.
-            alpha_dot: joint rates ``(..., N - 1)``.
+            alpha: joint angles ``(..., N - 1)``, in the given ``convention``.
+            alpha_dot: joint rates ``(..., N - 1)``, in the same convention.
+            convention: ``"paper"`` (default) or ``"hatton"`` (shapes and rates in Hatton and
+                Choset's order, as for :meth:`connection`); ``xi`` is the same in both.
         """
-        where = "KinematicSnake.body_velocity"
-        ad = self._shape(alpha_dot, "body_velocity", "alpha_dot")
-        a = self._shape(alpha, "body_velocity")
-        broadcast_batch({"alpha": a.shape[:-1], "alpha_dot": ad.shape[:-1]}, where=where)
-        return np.einsum("...ij,...j->...i", self.connection(a), ad)
+        where = "body_velocity"
+        hatton = _hatton(convention, where)
+        a, ad = self._shape_and_rate(alpha, alpha_dot, where)
+        a, ad = (shape_from_hatton(a), shape_from_hatton(ad)) if hatton else (a, ad)
+        (x, y, theta), det = self._unit_velocity(a, ad, where)
+        self._singular(a, det, where, hatton, "along a gait, simulate() takes the limit", False)
+        return np.stack([self._scale * x / det, self._scale * y / det, theta / det], axis=-1)
 
     # ------------------------------------------------------------------ motion
     def simulate(self, gait, periods=1, steps_per_period=None, g0=None, *, t0=0.0, duration=None, steps=None):

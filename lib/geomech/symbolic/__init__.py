@@ -4,9 +4,17 @@ Every function here *derives* its result from the definitions (matrix products, 
 conjugation, the matrix exponential, time derivatives along curves) rather than typing in a
 closed form, so that the book can show each step and ``tests/geomech/test_symbolic.py`` can
 check that the numeric library (:mod:`geomech.se2`, :mod:`geomech.velocities`) agrees with
-it. Conventions are those of :mod:`geomech.se2`: poses ``(x, y, theta)`` as in paper eq.
-(11), twists ``(v_x, v_y, omega)`` as in paper eq. (A6). Importing this package needs sympy;
-``import geomech`` does not.
+it. Importing this package needs sympy; ``import geomech`` does not.
+
+One argument convention, that of :mod:`geomech.se2`, for every function: a **pose** ``g``
+(``h``) is its coordinates ``(x, y, theta)`` (paper eq. (11)) as three entries (tuple, list,
+3x1 Matrix) or its 3x3 homogeneous Matrix; a **twist** ``xi = (v_x, v_y, omega)`` (paper eq.
+(A6)) and **rates** ``g_dot = (x_dot, y_dot, theta_dot)`` are three entries. Entries are sympy
+expressions: symbols, or expressions of a time symbol ``t`` such as ``(cos(t), 0, t**2)``;
+where ``g_dot`` is omitted it is the ``t``-derivative of the coordinates (``t`` given, or the
+one free symbol, or the one named ``t``). Results are sympy Matrices; the readers of matrices
+(:func:`coordinates`, :func:`pose_coordinates`, :func:`rotation_angle`, :func:`vee`) take
+Matrices. A wrong kind of argument raises ``TypeError`` or ``ValueError`` naming it.
 
 * The group: :func:`se2_matrix`, :func:`coordinates`, :func:`pose_coordinates` (with the
   angle read off exactly by :func:`rotation_angle`), :func:`compose` (the group product
@@ -57,16 +65,61 @@ def _require_matrix(m, name: str, shapes: tuple, where: str) -> sp.Matrix:
 
 #: The basis e_1, e_2, e_3 of se(2) in (v_x, v_y, omega) coordinates.
 _E = ((1, 0, 0), (0, 1, 0), (0, 0, 1))
+#: What a pose and a twist (or rates) may be (the module docstring), for the error messages.
+_POSE, _TWIST = "a pose (x, y, theta) or its 3x3 Matrix", "3 entries or a 3x1 Matrix"
 
 
-def _triple(value, name: str, where: str) -> tuple:
+def _triple(value, name: str, where: str, kind: str = _TWIST) -> tuple:
+    """Three sympy entries of a sequence or of a 3x1/1x3 Matrix (the module's convention)."""
+    matrix = isinstance(value, sp.MatrixBase)
+    got = f"a {value.rows}x{value.cols} Matrix" if matrix else type(value).__name__
     try:
-        items = tuple(value)
-    except TypeError:
-        raise TypeError(f"{where}: argument {name!r} must be a sequence of 3 entries") from None
-    if len(items) != 3:
-        raise ValueError(f"{where}: argument {name!r} must have 3 entries, got {len(items)}")
-    return tuple(sp.sympify(e) for e in items)
+        if isinstance(value, (str, bytes)) or matrix and 1 not in value.shape:
+            raise TypeError
+        entries = tuple(sp.sympify(e, strict=True) for e in value)
+    except (TypeError, sp.SympifyError):
+        raise TypeError(f"{where}: argument {name!r} must be {kind}, of sympy expressions; "
+                        f"got {got}") from None
+    if len(entries) != 3:
+        raise ValueError(f"{where}: argument {name!r} must be {kind}, got {len(entries)} entries")
+    return entries
+
+
+def _pose(g, name: str, where: str, matrix: bool = False):
+    """A pose given either way: its coordinates (angle read off exactly), or its matrix."""
+    if isinstance(g, sp.MatrixBase) and g.shape == (3, 3):
+        return sp.Matrix(g) if matrix else tuple(pose_coordinates(g))
+    coords = _triple(g, name, where, _POSE)
+    return se2_matrix(*coords) if matrix else coords
+
+
+def _differentiable(coords: tuple, held=()) -> tuple:
+    """``(q, back)``: symbols to differentiate by (dummies unless ``coords`` are distinct symbols
+    that the ``held`` expressions do not contain) and the way back."""
+    held = set().union(*(sp.sympify(e).free_symbols for e in held))
+    if all(isinstance(c, sp.Symbol) and c not in held for c in coords) and len(set(coords)) == len(coords):
+        return coords, {}
+    q = sp.symbols(f"q:{len(coords)}", real=True, cls=sp.Dummy)
+    return q, dict(zip(q, coords))
+
+
+def _back(m: sp.Matrix, back: dict) -> sp.Matrix:
+    return simplify_matrix(m.subs(back, simultaneous=True)) if back else m
+
+
+def _rates(coords: tuple, g_dot, t, where: str) -> tuple:
+    """``g_dot``, or the time derivatives of the coordinates if it is omitted."""
+    if g_dot is not None:
+        return _triple(g_dot, "g_dot", where)
+    free = sorted(set().union(*(c.free_symbols for c in coords)), key=lambda s: s.name)
+    if t is None:
+        named = [s for s in free if s.name == "t"]
+        if len(free) > 1 and len(named) != 1:
+            raise ValueError(f"{where}: give 'g_dot', or the time symbol 't' (the pose depends on {free})")
+        t = (named or free or [sp.Dummy("t")])[0]
+    elif not isinstance(t, sp.Symbol):
+        raise TypeError(f"{where}: argument 't' must be a sympy Symbol, got {type(t).__name__}")
+    return tuple(sp.diff(c, t) for c in coords)
 
 
 def pose_symbols(name: str = "") -> tuple:
@@ -87,17 +140,23 @@ def _simplify(e: sp.Basic) -> sp.Basic:
     return sp.simplify(sp.sympify(e))
 
 
-@functools.lru_cache(maxsize=None)
+_CANONICAL: dict = {}
+
+
 def _simplify_entry(e: sp.Expr) -> sp.Expr:
-    """``simplify(trigsimp(expand_trig(e)))``, remembered: derivations meet the same entries often."""
-    return sp.simplify(sp.trigsimp(sp.expand_trig(e)))
+    """``simplify(expand_trig(e))``, remembered, with the result as its own canonical form."""
+    if e not in _CANONICAL:
+        _CANONICAL[e] = sp.simplify(sp.expand_trig(e))
+        _CANONICAL.setdefault(_CANONICAL[e], _CANONICAL[e])
+    return _CANONICAL[e]
 
 
 def simplify_matrix(m: sp.Matrix) -> sp.Matrix:
-    """Entry-wise ``expand_trig``, ``trigsimp`` then ``simplify``: the canonical form of derivations.
+    """Entry-wise ``expand_trig`` then ``simplify`` (with its ``trigsimp``): the canonical form.
 
     Each entry's simplification is remembered for the session, so an entry met again (the
-    entries of ``g^-1`` in every lifted action, paper eqs. (65)-(98)) costs a dictionary look-up.
+    entries of ``g^-1`` in every lifted action, paper eqs. (65)-(98)) costs a dictionary look-up,
+    and a result is remembered as its own form: simplifying a simplified matrix again is free.
     """
     return m.applyfunc(lambda e: _simplify_entry(sp.sympify(e)))
 
@@ -115,21 +174,23 @@ def coordinates(m: sp.Matrix) -> sp.Matrix:
     The angle is recovered as ``atan2(m[1,0], m[0,0])`` and simplified, which gives the
     expected sum of angles for products of :func:`se2_matrix` factors.
     """
+    _require_matrix(m, "m", ((3, 3),), "coordinates")
     angle = _simplify(sp.atan2(_simplify(m[1, 0]), _simplify(m[0, 0])))
     return sp.Matrix([_simplify(m[0, 2]), _simplify(m[1, 2]), angle])
 
 
-def compose(g: sp.Matrix, h: sp.Matrix) -> sp.Matrix:
-    """``g h`` simplified (paper eqs. (12)-(16))."""
-    return simplify_matrix(g * h)
+def compose(g, h) -> sp.Matrix:
+    """``g h`` simplified (paper eqs. (12)-(16)); ``g``, ``h`` poses (module docstring)."""
+    return simplify_matrix(_pose(g, "g", "compose", True) * _pose(h, "h", "compose", True))
 
 
-def inverse(g: sp.Matrix) -> sp.Matrix:
+def inverse(g) -> sp.Matrix:
     """The inverse of a homogeneous matrix by Cramer's rule, ``adj(g) / det(g)``, simplified (eq. (20)).
 
     The determinant is simplified before the division (``cos^2 + sin^2 = 1`` for a pose), so
     the entries stay polynomials in the pose's sines and cosines.
     """
+    g = _pose(g, "g", "inverse", True)
     det = _simplify_entry(sp.sympify(g.det()))
     if det == 0:
         raise ValueError("inverse: argument 'g' is singular (its determinant simplifies to 0)")
@@ -138,23 +199,24 @@ def inverse(g: sp.Matrix) -> sp.Matrix:
 
 def hat(xi) -> sp.Matrix:
     """The se(2) matrix of a twist ``(v_x, v_y, omega)`` (paper eq. (A6))."""
-    vx, vy, w = xi
+    vx, vy, w = _triple(xi, "xi", "hat")
     return sp.Matrix([[0, -w, vx], [w, 0, vy], [0, 0, 0]])
 
 
 def vee(m: sp.Matrix) -> sp.Matrix:
     """The twist ``(v_x, v_y, omega)`` of an se(2) matrix; checks its structure symbolically."""
+    _require_matrix(m, "m", ((3, 3),), "vee")
     structural = [m[0, 0], m[1, 1], m[0, 1] + m[1, 0], m[2, 0], m[2, 1], m[2, 2]]
     if any(_simplify(e) != 0 for e in structural):
         raise ValueError("vee: argument 'm' is not of the form [[0, -w, vx], [w, 0, vy], [0, 0, 0]]")
     return sp.Matrix([_simplify(m[0, 2]), _simplify(m[1, 2]), _simplify(m[1, 0])])
 
 
-def adjoint(g: sp.Matrix) -> sp.Matrix:
+def adjoint(g) -> sp.Matrix:
     r"""``Ad_g`` derived column by column from ``hat(Ad_g e_i) = g hat(e_i) g^-1`` (paper eq. (92))."""
+    g = _pose(g, "g", "adjoint", True)
     g_inv = inverse(g)
-    cols = [vee(simplify_matrix(g * hat(e) * g_inv)) for e in ([1, 0, 0], [0, 1, 0], [0, 0, 1])]
-    return sp.Matrix.hstack(*cols)
+    return sp.Matrix.hstack(*[vee(simplify_matrix(g * hat(e) * g_inv)) for e in _E])
 
 
 def exp(xi, t=1) -> sp.Matrix:
@@ -163,50 +225,36 @@ def exp(xi, t=1) -> sp.Matrix:
     Derived with a nonzero ``omega`` (``Matrix.exp`` diagonalises ``hat(xi)``); the
     ``omega -> 0`` limit is taken separately by :func:`exp_limit_omega_zero`.
     """
-    m = (hat(xi) * t).exp()
+    m = (hat(_triple(xi, "xi", "exp")) * t).exp()
     return simplify_matrix(m.applyfunc(lambda e: _simplify(sp.expand_complex(sp.exptrigsimp(e)))))
 
 
 def exp_limit_omega_zero(xi, t=1) -> sp.Matrix:
     """The limit of :func:`exp` as ``omega -> 0``: a pure translation by ``t (v_x, v_y)``."""
-    w = xi[2]
-    return exp(xi, t).applyfunc(lambda e: sp.limit(e, w, 0))
+    xi = _triple(xi, "xi", "exp_limit_omega_zero")
+    return exp(xi, t).applyfunc(lambda e: sp.limit(e, xi[2], 0))
 
 
-def _jacobian_of_coordinates(expr_xyt: sp.Matrix, wrt) -> sp.Matrix:
-    return simplify_matrix(expr_xyt.jacobian(sp.Matrix(wrt)))
+def _lifted(g, h, where: str, left: bool) -> sp.Matrix:
+    """The Jacobian of the coordinates of ``h g`` (``left``) or ``g h`` w.r.t. those of ``g``, at ``g``."""
+    u, v, b = _pose(h, "h", where)
+    q, back = _differentiable(_pose(g, "g", where), held=(u, v, b))
+    m = se2_matrix(u, v, b) * se2_matrix(*q) if left else se2_matrix(*q) * se2_matrix(u, v, b)
+    coords = sp.Matrix([sp.expand(m[0, 2]), sp.expand(m[1, 2]), q[2] + b])
+    return _back(simplify_matrix(coords.jacobian(sp.Matrix(q))), back)
 
 
-def _product_coordinates(left: sp.Matrix, right: sp.Matrix, angle) -> sp.Matrix:
-    m = left * right
-    return sp.Matrix([sp.expand(m[0, 2]), sp.expand(m[1, 2]), angle])
-
-
-def TgLh(g_xyt, h_xyt) -> sp.Matrix:
+def TgLh(g, h) -> sp.Matrix:
     r"""``T_g L_h = d(h g)/dg``: Jacobian of the coordinates of ``h g`` w.r.t. ``(x, y, theta)``.
 
-    Args:
-        g_xyt: ``(x, y, theta)`` of ``g`` (symbols: the differentiation variables).
-        h_xyt: ``(u, v, beta)`` of ``h``.
+    ``g`` is the pose where the Jacobian is taken (symbols or expressions), ``h`` the acting pose.
     """
-    x, y, th = g_xyt
-    u, v, b = h_xyt
-    coords = _product_coordinates(se2_matrix(u, v, b), se2_matrix(x, y, th), th + b)
-    return _jacobian_of_coordinates(coords, (x, y, th))
+    return _lifted(g, h, "TgLh", left=True)
 
 
-def TgRh(g_xyt, h_xyt) -> sp.Matrix:
+def TgRh(g, h) -> sp.Matrix:
     r"""``T_g R_h = d(g h)/dg``: Jacobian of the coordinates of ``g h`` w.r.t. ``(x, y, theta)``."""
-    x, y, th = g_xyt
-    u, v, b = h_xyt
-    coords = _product_coordinates(se2_matrix(x, y, th), se2_matrix(u, v, b), th + b)
-    return _jacobian_of_coordinates(coords, (x, y, th))
-
-
-def _inverse_coordinates(g_xyt) -> tuple:
-    x, y, th = g_xyt
-    m = inverse(se2_matrix(x, y, th))
-    return (m[0, 2], m[1, 2], -th)
+    return _lifted(g, h, "TgRh", left=False)
 
 
 def _at_identity(lifted, g_xyt) -> sp.Matrix:
@@ -217,49 +265,59 @@ def _at_identity(lifted, g_xyt) -> sp.Matrix:
 
 def _by_inverse(lifted, g_xyt) -> sp.Matrix:
     """``lifted(g, g^-1)``: a lifted action of ``h = g^-1`` at ``g``."""
-    h = sp.symbols("u_h v_h beta_h", real=True)
-    return simplify_matrix(lifted(g_xyt, h).subs(dict(zip(h, _inverse_coordinates(g_xyt)))))
+    h, g_inv = sp.symbols("u_h v_h beta_h", real=True), inverse(se2_matrix(*g_xyt))
+    return simplify_matrix(lifted(g_xyt, h).subs(dict(zip(h, (g_inv[0, 2], g_inv[1, 2], -g_xyt[2])))))
 
 
-def TeLg(g_xyt) -> sp.Matrix:
+def TeLg(g) -> sp.Matrix:
     """``T_e L_g``: ``TgLh`` evaluated at ``g = e`` with ``h = g`` (paper eq. (66))."""
-    return _at_identity(TgLh, g_xyt)
+    return _at_identity(TgLh, _pose(g, "g", "TeLg"))
 
 
-def TgLginv(g_xyt) -> sp.Matrix:
+def TgLginv(g) -> sp.Matrix:
     """``T_g L_{g^-1}``: ``TgLh`` with ``h = g^-1`` (paper eq. (65))."""
-    return _by_inverse(TgLh, g_xyt)
+    return _by_inverse(TgLh, _pose(g, "g", "TgLginv"))
 
 
-def TeRg(g_xyt) -> sp.Matrix:
+def TeRg(g) -> sp.Matrix:
     """``T_e R_g``: ``TgRh`` evaluated at ``g = e`` with ``h = g`` (paper eq. (81))."""
-    return _at_identity(TgRh, g_xyt)
+    return _at_identity(TgRh, _pose(g, "g", "TeRg"))
 
 
-def TgRginv(g_xyt) -> sp.Matrix:
+def TgRginv(g) -> sp.Matrix:
     """``T_g R_{g^-1}``: ``TgRh`` with ``h = g^-1`` (paper eqs. (80), (85))."""
-    return _by_inverse(TgRh, g_xyt)
+    return _by_inverse(TgRh, _pose(g, "g", "TgRginv"))
 
 
-def body_velocity(g_xyt, g_dot) -> sp.Matrix:
+def _velocity(g, g_dot, t, where: str, body: bool) -> sp.Matrix:
+    coords = _pose(g, "g", where)
+    rates = _rates(coords, g_dot, t, where)
+    q, back = _differentiable(coords)
+    G = se2_matrix(*q)
+    Gdot = sum((G.diff(qi) * r for qi, r in zip(q, rates)), sp.zeros(3, 3))
+    return _back(vee(simplify_matrix(inverse(G) * Gdot if body else Gdot * inverse(G))), back)
+
+
+def body_velocity(g, g_dot=None, t=None) -> sp.Matrix:
     r"""``vee(g^-1 g_dot)`` with ``g_dot`` the time derivative of the matrix (paper eq. (37)).
 
     Args:
-        g_xyt: ``(x, y, theta)`` as functions of a time symbol or as plain symbols.
-        g_dot: coordinate rates ``(x_dot, y_dot, theta_dot)``.
+        g: the pose, in symbols or as expressions of the time ``t``.
+        g_dot: coordinate rates ``(x_dot, y_dot, theta_dot)``; if omitted, the derivatives of
+            the coordinates with respect to ``t``.
+        t: the time symbol, if ``g_dot`` is omitted (found if ``g`` has one free symbol).
+
+    Example:
+        >>> t = sp.Symbol("t", real=True)
+        >>> body_velocity((sp.cos(t), 0, t**2)).T
+        Matrix([[-sin(t)*cos(t**2), sin(t)*sin(t**2), 2*t]])
     """
-    x, y, th = g_xyt
-    G = se2_matrix(x, y, th)
-    Gdot = sum((G.diff(q) * qd for q, qd in zip((x, y, th), g_dot)), sp.zeros(3, 3))
-    return vee(simplify_matrix(inverse(G) * Gdot))
+    return _velocity(g, g_dot, t, "body_velocity", body=True)
 
 
-def spatial_velocity(g_xyt, g_dot) -> sp.Matrix:
-    r"""``vee(g_dot g^-1)`` (paper eq. (36))."""
-    x, y, th = g_xyt
-    G = se2_matrix(x, y, th)
-    Gdot = sum((G.diff(q) * qd for q, qd in zip((x, y, th), g_dot)), sp.zeros(3, 3))
-    return vee(simplify_matrix(Gdot * inverse(G)))
+def spatial_velocity(g, g_dot=None, t=None) -> sp.Matrix:
+    r"""``vee(g_dot g^-1)`` (paper eq. (36)); arguments as in :func:`body_velocity`."""
+    return _velocity(g, g_dot, t, "spatial_velocity", body=False)
 
 
 def rotation_angle(m: sp.Matrix) -> sp.Expr:
@@ -379,11 +437,7 @@ def time_derivative(expr, coords, rates, t=None):
 def bracket(xi, eta) -> sp.Matrix:
     r"""``[xi, eta] = vee(hat(xi) hat(eta) - hat(eta) hat(xi))`` (the commutator of paper eq. (A6)).
 
-    Args:
-        xi, eta: twists ``(v_x, v_y, omega)`` (sympy expressions or numbers).
-
-    Returns:
-        a 3x1 sympy Matrix.
+    ``xi``, ``eta`` are twists (module docstring); the result is a 3x1 Matrix.
     """
     xi = _triple(xi, "xi", "bracket")
     eta = _triple(eta, "eta", "bracket")
@@ -407,12 +461,11 @@ def ad_from_adjoint(xi) -> sp.Matrix:
     """
     xi = _triple(xi, "xi", "ad_from_adjoint")
     t = sp.Dummy("t", real=True)
-    Ad_t = adjoint(exp(xi, t))
-    d = Ad_t.diff(t)
+    d = adjoint(exp(xi, t)).diff(t)
     return simplify_matrix(d.applyfunc(lambda e: sp.limit(e, t, 0)))
 
 
-def point_velocity(g_xyt, g_dot, p) -> sp.Matrix:
+def point_velocity(g, g_dot, p, t=None) -> sp.Matrix:
     r"""World velocity of the body point at the world position ``p``, for coordinate rates ``g_dot``.
 
     Derived, not typed in: a body point with body coordinates ``p_b`` is at ``g p_b``
@@ -421,53 +474,45 @@ def point_velocity(g_xyt, g_dot, p) -> sp.Matrix:
     and the body point at ``p`` is ``p_b = g^-1 p`` (paper eq. (20)).
 
     Args:
-        g_xyt: the pose ``(x, y, theta)`` (sympy Symbols).
-        g_dot: the rates ``(x_dot, y_dot, theta_dot)``.
+        g, g_dot, t: the pose and its rates, as in :func:`body_velocity` (``g_dot=None``: the
+            time derivatives of the coordinates of ``g``).
         p: the world position ``(p_x, p_y)``.
 
     Returns:
         a 2x1 sympy Matrix.
     """
-    g_xyt = _triple(g_xyt, "g_xyt", "point_velocity")
-    g_dot = _triple(g_dot, "g_dot", "point_velocity")
+    coords = _pose(g, "g", "point_velocity")
+    rates = _rates(coords, g_dot, t, "point_velocity")
     try:
         px, py = p
     except (TypeError, ValueError):
         raise ValueError("point_velocity: argument 'p' must have 2 entries") from None
-    if not all(isinstance(q, sp.Symbol) for q in g_xyt):
-        raise ValueError("point_velocity: argument 'g_xyt' must hold sympy Symbols")
+    q, back = _differentiable(coords)
     pb = sp.symbols("p_bx p_by", real=True, cls=sp.Dummy)
-    G = se2_matrix(*g_xyt)
+    G = se2_matrix(*q)
     world = (G * sp.Matrix([pb[0], pb[1], 1]))[:2, 0]
-    v = time_derivative(world, g_xyt, g_dot)
+    v = time_derivative(world, q, rates)
     p_body = inverse(G) * sp.Matrix([px, py, 1])
     v = v.subs({pb[0]: p_body[0], pb[1]: p_body[1]}, simultaneous=True)
-    return simplify_matrix(v)
+    return _back(simplify_matrix(v), back)
 
 
-def velocity_field(g_xyt, xi_b, p) -> sp.Matrix:
+def velocity_field(g, xi_b, p) -> sp.Matrix:
     r"""World velocity of the body point at the world position ``p``, for a body velocity ``xi_b``.
 
     :func:`point_velocity` with the coordinate rates ``g_dot = T_eL_g xi_b`` (paper eq. (66)).
     The numeric counterpart is :func:`geomech.velocities.velocity_field`.
 
-    Args:
-        g_xyt: the pose ``(x, y, theta)`` (sympy Symbols).
-        xi_b: the body velocity ``(v_x, v_y, omega)``.
-        p: the world position ``(p_x, p_y)``.
-
-    Returns:
-        a 2x1 sympy Matrix.
+    ``g`` is a pose and ``xi_b`` a twist (module docstring), ``p = (p_x, p_y)``; the result
+    is a 2x1 Matrix.
     """
-    g_xyt = _triple(g_xyt, "g_xyt", "velocity_field")
+    coords = _pose(g, "g", "velocity_field")
     xi_b = _triple(xi_b, "xi_b", "velocity_field")
-    if not all(isinstance(q, sp.Symbol) for q in g_xyt):
-        raise ValueError("velocity_field: argument 'g_xyt' must hold sympy Symbols")
-    rates = list(TeLg(g_xyt) * sp.Matrix(xi_b))
-    return point_velocity(g_xyt, rates, p)
+    rates = list(TeLg(coords) * sp.Matrix(xi_b))
+    return point_velocity(coords, rates, p)
 
 
-def instantaneous_centre(g_xyt, xi_b):
+def instantaneous_centre(g, xi_b):
     r"""The world point where :func:`velocity_field` vanishes, solved by sympy.
 
     Returns:
@@ -475,7 +520,7 @@ def instantaneous_centre(g_xyt, xi_b):
         if the velocity field has no zero (a pure translation, ``omega = 0``).
     """
     px, py = sp.symbols("c_x c_y", real=True, cls=sp.Dummy)
-    v = velocity_field(g_xyt, xi_b, (px, py))
+    v = velocity_field(_pose(g, "g", "instantaneous_centre"), xi_b, (px, py))
     sol = sp.solve(list(v), [px, py], dict=True)
     if not sol or px not in sol[0] or py not in sol[0]:
         return None

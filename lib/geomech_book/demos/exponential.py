@@ -213,15 +213,16 @@ def one_parameter_subgroup(xi, t, start: SE2 | None = None) -> SE2:
 
     With ``start = None`` (the identity ``e``) this is the curve ``t -> exp(t xi)`` that leaves
     ``e`` with velocity ``xi`` (paper eq. (44)); with ``start = g0`` it is the solution
-    ``g(t) = g0 exp(t xi)`` of ``g_dot = g xi`` (constant body velocity, eqs. (39), (43)).
+    ``g(t) = g0 exp(t xi)`` of ``g_dot = g xi`` (constant body velocity, eqs. (39), (43)),
+    that is ``g0.rplus(t xi)`` (:meth:`geomech.se2.SE2.rplus`).
 
     Args:
         xi: one twist, shape ``(3,)``.
-        t: times, shape ``(m,)`` (or a scalar).
-        start: a single ``SE2`` (default: the identity).
+        t: times, shape ``(m,)`` (or a scalar, or any shape).
+        start: an ``SE2`` (default: the identity); its batch shape broadcasts against ``t``'s.
 
     Returns:
-        ``SE2`` of batch shape ``t.shape``.
+        ``SE2`` of batch shape ``t.shape`` (broadcast against ``start``'s).
 
     Example:
         >>> g = one_parameter_subgroup([1.0, 0.0, np.pi], [0.0, 0.5, 1.0])
@@ -233,13 +234,12 @@ def one_parameter_subgroup(xi, t, start: SE2 | None = None) -> SE2:
     xi = as_array(xi, "xi", (3,), where="one_parameter_subgroup")
     if xi.shape != (3,):
         raise ValueError(f"one_parameter_subgroup: argument 'xi' must have shape (3,), got {xi.shape}")
-    t = as_array(t, "t", where="one_parameter_subgroup")
-    g = SE2.exp(t[..., None] * xi)
+    tau = as_array(t, "t", where="one_parameter_subgroup")[..., None] * xi
     if start is None:
-        return g
-    if not isinstance(start, SE2) or start.batch_shape:
-        raise TypeError("one_parameter_subgroup: argument 'start' must be a single SE2 or None")
-    return start @ g
+        return SE2.exp(tau)
+    if not isinstance(start, SE2):
+        raise TypeError(f"one_parameter_subgroup: argument 'start' must be an SE2 or None, got {type(start).__name__}")
+    return start.rplus(tau)
 
 
 def subgroup_circle(xi, start: SE2 | None = None, atol: float = 0.0):

@@ -251,8 +251,8 @@ def constant_velocity_motion(xi, start: sp.Matrix, side: str = "right", t_=t) ->
 
     ``side="right"``: ``g(t) = g(0) exp(t hat(xi))``, constant body velocity (paper eqs. (39),
     (43)); ``side="left"``: ``g(t) = exp(t hat(xi)) g(0)``, constant spatial velocity (paper
-    eqs. (38), (42)).
+    eqs. (38), (42)). The product is multiplied out, not simplified.
     """
     _side(side, "constant_velocity_motion")
     E = matrix_exp(xi, t_)
-    return symbolic.simplify_matrix(start * E if side == "right" else E * start)
+    return start * E if side == "right" else E * start

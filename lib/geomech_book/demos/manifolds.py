@@ -1,7 +1,7 @@
 r"""Chapter-only demonstrations for "Configuration spaces and manifolds" (paper Section 2).
 
 The reusable mathematics (charts, atlases, transition maps, the torus and sphere
-embeddings, tangent vectors) is :mod:`geomech.manifolds`; this module holds what only the
+embeddings, tangent vectors) is :mod:`geomech_book.manifolds`; this module holds what only the
 chapter, its figures and its explorers show:
 
 * the configuration blocks of Section 2.2 (Figures 2-3): ``S^1`` (:func:`circle_point`, a
@@ -24,7 +24,7 @@ from __future__ import annotations
 import numpy as np
 
 from geomech._validate import as_array, positive_number
-from geomech.manifolds import (
+from geomech_book.manifolds import (
     SPHERE_ATOL,
     TangentVector,
     TorusAngleChart,
@@ -125,7 +125,7 @@ class TorusLine:
     winds ``p`` times around the central axis and ``q`` times around the tube (a torus knot
     when ``p`` and ``q`` are coprime). Its tangent vector at ``t`` has the constant chart
     components ``(p, q)`` and is drawn in ``R^3`` as ``DE(x(t)) (p, q)``
-    (:func:`geomech.manifolds.pushforward`). Non-integer ``p, q`` are allowed: the curve is then not closed
+    (:func:`geomech_book.manifolds.pushforward`). Non-integer ``p, q`` are allowed: the curve is then not closed
     on ``[0, 2 pi]``.
 
     Args:

@@ -3,7 +3,7 @@ r"""Symbolic (sympy) derivations for the chapter "Configuration spaces and manif
 Each function *derives* its result from a geometric definition (a line through a pole meeting
 a plane, the solution of a system of equations, a composition of maps, a Jacobian) rather
 than typing in a closed form; ``tests/geomech/test_manifolds.py`` checks the numeric module
-:mod:`geomech.manifolds` against these derivations.
+:mod:`geomech_book.manifolds` against these derivations.
 
 Example:
     >>> from geomech_book.demos import manifolds_symbolic

@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from geomech.locomotion.gaits import EllipseGait
-from geomech_book.explorers.snake_gaits import SnakeGaitExplorer, snake_artists
+from geomech_book.explorers.snake_gaits import SnakeGaitExplorer
 
 __all__ = ["SnakeApp"]
 
@@ -99,7 +99,7 @@ class SnakeApp(SnakeGaitExplorer):
         """
         if self._motion_moved:
             return super().dynamic_artists()
-        return [*snake_artists(self.snake_end), self.axes[1].title]
+        return [*self.snake_end.artists(), self.axes[1].title]
 
     def static_key(self):
         """The field component, and the motion drawn while only the time moves."""

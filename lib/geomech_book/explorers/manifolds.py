@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from geomech import manifolds
+from geomech_book import manifolds
 from geomech_book.demos import manifolds as manifold_demos
 from geomech_book.plotting import OKABE_ITO
 from geomech_book.plotting3d import add_3d_axes, split_visible
@@ -47,7 +47,7 @@ class ArmTorusExplorer(Explorer):
 
     Three panels: the arm (link 1 blue, link 2 vermillion); the angle chart, the square
     ``[-pi, pi]^2`` whose opposite edges are the same configurations; and the embedded torus
-    :func:`geomech.manifolds.torus_point`, with the point ``E(theta_1, theta_2)`` and the two
+    :func:`geomech_book.manifolds.torus_point`, with the point ``E(theta_1, theta_2)`` and the two
     coordinate circles through it (``theta_2`` fixed in blue: joint 1 turns; ``theta_1``
     fixed in vermillion: joint 2 turns). On the torus, parts facing away from the viewer are
     dashed and a hidden point is drawn hollow (:func:`geomech_book.plotting3d.split_visible`).

@@ -8,7 +8,7 @@ import numpy as np
 
 from geomech._validate import require_instance
 
-from geomech_book.figures.snake_frames import SnakeArtist
+from geomech_book.drawing import SnakeArtist
 from geomech_book.plotting import OKABE_ITO, new_axes
 from geomech.locomotion.snake import KinematicSnake
 from geomech_book.explorers.base import Explorer, axes_content

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from geomech_book.figures.snake_frames import SnakeArtist
+from geomech_book.drawing import SnakeArtist
 from geomech_book.plotting import draw_frame, new_axes
 from geomech.se2 import SE2
 from geomech.locomotion.snake import KinematicSnake

@@ -7,23 +7,13 @@ import numpy as np
 from geomech._validate import require_instance
 
 from geomech.locomotion import connection_fields
-from geomech_book.figures.snake_gaits import (
-    ARROW_COLOR,
-    SINGULAR_COLOR,
-)
-from geomech_book.figures.snake_frames import SnakeArtist
+from geomech_book.drawing import SnakeArtist, draw_connection_field
 from geomech.locomotion.gaits import paper_gait
 from geomech_book.plotting import OKABE_ITO
 from geomech.locomotion.snake import KinematicSnake
 from geomech_book.explorers.base import ChoiceMixin, Explorer, fixed_width, wrap_lines
 
-__all__ = ["SnakeGaitExplorer", "snake_artists"]
-
-
-def snake_artists(snake: SnakeArtist) -> list:
-    """Every matplotlib artist of a :class:`~geomech_book.figures.snake_frames.SnakeArtist`."""
-    frame_artists = [a for art in snake.frames.values() for a in art.values() if a is not None]
-    return [*snake.links, *snake.axles, *snake.wheels, snake.joints, *frame_artists]
+__all__ = ["SnakeGaitExplorer"]
 
 
 class SnakeGaitExplorer(ChoiceMixin, Explorer):
@@ -34,8 +24,9 @@ class SnakeGaitExplorer(ChoiceMixin, Explorer):
     reading of the phase (degrees or radians: the paper prints "25" without a unit) and the
     field component (``x``, ``y``, ``theta``).
 
-    Left panel: row ``component`` of ``A(alpha)`` on a ``25 x 25`` grid of shapes (arrow
-    lengths compressed by :func:`geomech.locomotion.connection_fields.field_arrows`), the singular set
+    Left panel (:func:`geomech_book.drawing.draw_connection_field`): row ``component`` of
+    ``A(alpha)`` on a ``25 x 25`` grid of shapes (arrow lengths compressed by
+    :func:`geomech.locomotion.connection_fields.field_arrows`), the singular set
     ``alpha_1 = alpha_2`` dashed, the gait with arrows for its sense and the points 1-4 (point
     5 is point 1). Right panel: the path of the middle link over one cycle, the snake at
     ``t = 0`` (faint) and ``t = T``, and the net displacement per cycle.
@@ -127,22 +118,15 @@ class SnakeGaitExplorer(ChoiceMixin, Explorer):
         fig, (ax, bx) = plt.subplots(1, 2, figsize=(10.5, 5.6), gridspec_kw={"width_ratios": [1.0, 1.25]})
         fig.subplots_adjust(left=0.07, right=0.98, top=0.93, bottom=0.22, wspace=0.22)
         plt.close(fig)
-        deg = np.degrees(self._grid)
-        lim = self.LIMIT_DEG
-        self.quiver = ax.quiver(deg[..., 0], deg[..., 1], np.zeros(deg.shape[:2]), np.zeros(deg.shape[:2]),
-                                color=ARROW_COLOR, angles="xy", scale_units="xy", scale=1.0, width=0.004, zorder=2)
-        ax.plot([-lim, lim], [-lim, lim], color=SINGULAR_COLOR, lw=1.3, ls="--", zorder=3, label="$D = 0$")
+        self.field = draw_connection_field(ax, self.snake, self.choice_values["component"], np.radians(self.LIMIT_DEG),
+                                           self.GRID, width=0.004, singular={"lw": 1.3, "label": "$D = 0$"})
+        self.quiver = self.field.quiver
         (self.gait_line,) = ax.plot([], [], color=OKABE_ITO["green"], lw=2.2, zorder=4, label="gait")
         self.sense = ax.quiver(np.zeros(3), np.zeros(3), np.zeros(3), np.zeros(3), color=OKABE_ITO["green"],
                                angles="xy", scale_units="xy", scale=1.0, width=0.008, headwidth=4, headlength=5, zorder=5)
         (self.point_markers,) = ax.plot([], [], "o", color="black", ms=5, zorder=6)
         self.point_labels = [ax.text(0, 0, "1, 5" if k == 0 else str(k + 1), fontsize=9, ha="center", va="center",
                                      zorder=7) for k in range(4)]
-        ax.set_xlim(-lim, lim)
-        ax.set_ylim(-lim, lim)
-        ax.set_aspect("equal")
-        ax.set_xlabel(r"$\alpha_1$ (deg)")
-        ax.set_ylabel(r"$\alpha_2$ (deg)")
         ax.legend(loc="upper right", fontsize=7)
         self.field_title = ax.set_title("", fontsize=10)
         (self.path_line,) = bx.plot([], [], color="black", lw=1.6, zorder=6, label="path of $g_2$ over one cycle")
@@ -173,8 +157,7 @@ class SnakeGaitExplorer(ChoiceMixin, Explorer):
     def _redraw(self):
         m = self.model()
         comp = m["component"]
-        a = m["arrows"]
-        self.quiver.set_UVC(a[..., 0], a[..., 1])
+        self.field.update(comp)
         tex = {"x": "x", "y": "y", "theta": r"\theta"}[comp]
         zero = " (identically zero)" if np.all(m["field"][np.isfinite(m["field"])] == 0) else ""
         self.field_title.set_text(f"field $\\vec{{\\mathbb{{A}}}}^{{\\,{tex}}}$, $\\xi_{{{tex}}} = \\vec{{\\mathbb{{A}}}}^{{\\,{tex}}}"

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from geomech_book.demos import motion as motion_demos
-from geomech_book.figures.snake_frames import SnakeArtist
+from geomech_book.drawing import SnakeArtist
 from geomech.locomotion.gaits import paper_gait
 from geomech_book.plotting import OKABE_ITO
 from geomech.locomotion.snake import KinematicSnake

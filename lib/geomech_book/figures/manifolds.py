@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from geomech import manifolds
+from geomech_book import manifolds
 from geomech_book.demos import manifolds as manifold_demos
 from geomech_book.plotting import pyplot, OKABE_ITO
 from geomech_book.plotting3d import (
@@ -288,7 +288,7 @@ def figure3(cylinder=(0.6, 0.9), torus=(0.6, 1.2), sphere_latlon=(0.45, -0.5)):
     * ``R^1 x S^1``: a slider (prismatic joint, ``s``) carrying a revolute joint (``theta``);
       the cylinder :func:`~geomech_book.demos.manifolds.cylinder_point`;
     * ``T^2``: the two-link arm (:class:`~geomech_book.demos.manifolds.TwoLinkArm`); the torus
-      :func:`~geomech.manifolds.torus_point`;
+      :func:`~geomech_book.manifolds.torus_point`;
     * ``S^2``: a rod on a ball joint (a spherical pendulum) pointing along ``u``; the sphere.
 
     On each space the two coordinate curves through the point are drawn in the colours of
@@ -297,7 +297,7 @@ def figure3(cylinder=(0.6, 0.9), torus=(0.6, 1.2), sphere_latlon=(0.45, -0.5)):
     Args:
         cylinder: ``(s, theta)`` with ``-1 <= s <= 1``.
         torus: ``(theta_1, theta_2)``.
-        sphere_latlon: latitude and longitude of ``u`` (chart :class:`~geomech.manifolds.SphericalChart`).
+        sphere_latlon: latitude and longitude of ``u`` (chart :class:`~geomech_book.manifolds.SphericalChart`).
 
     Returns:
         the ``Figure``; ``fig.configurations``, ``fig.points`` (the marked points of the three

@@ -22,7 +22,7 @@ from geomech_book.demos import snake_geometry
 from geomech.locomotion.gaits import paper_gait
 from geomech_book.plotting import pyplot, OKABE_ITO, new_axes
 from geomech.locomotion.snake import KinematicSnake
-from geomech_book.figures.snake_frames import SnakeArtist
+from geomech_book.drawing import SnakeArtist, draw_singular_set
 
 __all__ = ["axle_figure", "determinant_map", "crossing_figure", "REGULAR_SHAPE", "SINGULAR_SHAPE"]
 
@@ -122,7 +122,9 @@ def determinant_map(snake: KinematicSnake | None = None, n: int = 201, extent: f
     map centred at 0; its zero set (black dashed) is the diagonal ``alpha_1 = alpha_2``.
     Right: the Frobenius norm of the local connection ``A(alpha)`` (paper eq. (119)), on a
     log scale; it blows up on the diagonal. Both panels show the paper's gait (121) (the
-    closed curve) and the two points where it crosses the diagonal.
+    closed curve) and the two points where it crosses the diagonal. The singular set is drawn
+    by :func:`~geomech_book.drawing.draw_singular_set` (the zero set of ``D``, whatever the
+    snake).
 
     Args:
         snake: a snake with three wheels and two joints (the paper's by default).
@@ -168,7 +170,10 @@ def determinant_map(snake: KinematicSnake | None = None, n: int = 201, extent: f
     fig.colorbar(im1, ax=axes[1], shrink=0.85, label=r"$\log_{10} \Vert \mathbb{A}(\alpha) \Vert$")
     for ax, title in ((axes[0], r"$D(\alpha)$: its zero set is the diagonal"),
                       (axes[1], r"$\Vert \mathbb{A}(\alpha) \Vert$ blows up on the diagonal")):
-        ax.plot(ext[:2], ext[2:], color="black", ls="--", lw=1.3, label=r"singular set $\alpha_1 = \alpha_2$")
+        singular = draw_singular_set(ax, snake, extent, color="black", lw=1.3, zorder=2,
+                                     label=r"singular set $D = 0$")
+        if singular and all(np.allclose(ln.get_xdata(), ln.get_ydata()) for ln in singular):
+            singular[0].set_label(r"singular set $\alpha_1 = \alpha_2$")
         ax.plot(deg(g_alpha[:, 0]), deg(g_alpha[:, 1]), color=OKABE_ITO["green"], lw=2.0,
                 label=f"paper's gait (121), phase {phase}")
         ax.plot(deg(c_alpha[:, 0]), deg(c_alpha[:, 1]), "o", mfc="white", mec="black", ms=7, mew=1.5,

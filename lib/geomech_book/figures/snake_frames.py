@@ -2,8 +2,10 @@
 
 Everything drawn is computed by :class:`~geomech.locomotion.snake.KinematicSnake` (its named frames
 ``g_i``, ``h_i``, ``f_i``) and :mod:`geomech_book.demos.snake_geometry` (the wheel axle lines). The
-drawing itself is done by :class:`SnakeArtist`, which the chapter's explorers reuse, so the
-static figures and the widgets draw the same thing. Colours are Okabe-Ito.
+snake itself is drawn by :class:`geomech_book.drawing.SnakeArtist`, which every figure and
+explorer of the book uses (``SnakeArtist``, ``link_segments`` and ``LINK_COLORS`` are also
+importable from here), so the static figures and the widgets draw the same thing. Colours are
+Okabe-Ito.
 """
 
 from __future__ import annotations
@@ -12,211 +14,16 @@ import numpy as np
 
 from geomech._validate import as_array, require_instance
 from geomech_book.demos import snake_geometry
+from geomech_book.drawing import LINK_COLORS, SnakeArtist, _as_pose, link_segments
 from geomech_book.plotting import pyplot, OKABE_ITO, arc, arrow, draw_frame, new_axes
 from geomech.se2 import SE2
 from geomech.locomotion.snake import KinematicSnake
 
-__all__ = ["LINK_COLORS", "link_segments", "SnakeArtist", "snake_figure", "figure6", "figure7", "fibre_figure", "wheel_push_figure"]
-
-#: Colour of link ``i`` (1-based: ``LINK_COLORS[(i - 1) % 6]``); the paper's Figure 13 draws
-#: the middle link red, and so does this cycle for three links.
-LINK_COLORS = (OKABE_ITO["blue"], OKABE_ITO["vermillion"], OKABE_ITO["green"],
-               OKABE_ITO["orange"], OKABE_ITO["purple"], OKABE_ITO["sky"])
-_WHEEL_COLOR = "0.2"
+__all__ = ["snake_figure", "figure6", "figure7", "fibre_figure", "wheel_push_figure"]
 
 #: Default shape and body pose of the paper's figures (a clearly bent snake, off the origin).
 FIGURE_ALPHA = (0.6, -0.5)
 FIGURE_POSE = (1.2, 0.9, 0.35)
-
-
-
-def _as_pose(g_body, where: str) -> SE2:
-    if g_body is None:
-        return SE2.identity()
-    if isinstance(g_body, SE2):
-        if g_body.batch_shape:
-            raise ValueError(f"{where}: argument 'g_body' must be a single pose, got batch shape {g_body.batch_shape}")
-        return g_body
-    xyt = np.asarray(g_body, dtype=float)
-    if xyt.shape != (3,):
-        raise ValueError(f"{where}: argument 'g_body' must be an SE2 or (x, y, theta), got {g_body!r}")
-    return SE2.from_xy_theta(xyt)
-
-
-def link_segments(snake: KinematicSnake, alpha, g_body: SE2 | None = None) -> np.ndarray:
-    """The links of the snake as segments from the rear end ``f_i`` to the front end ``h_i``.
-
-    Args:
-        snake: the snake.
-        alpha: one shape ``(N - 1,)``.
-        g_body: the body link's pose (identity by default).
-
-    Returns:
-        shape ``(N, 2, 2)``: ``[i - 1] = [f_i, h_i]`` in world coordinates.
-
-    Example:
-        >>> link_segments(KinematicSnake.paper(), [0.0, 0.0])[0].tolist()   # link 1, in front
-        [[0.5, 0.0], [1.5, 0.0]]
-    """
-    where = "link_segments"
-    require_instance(snake, KinematicSnake, "snake", where=where)
-    a = as_array(alpha, "alpha", where=where)
-    if a.shape != (snake.n_joints,):
-        raise ValueError(f"{where}: argument 'alpha' must have shape ({snake.n_joints},), got {a.shape}")
-    fr = snake.frames(a, g_body)
-    return np.array([[fr[f"f{i}"].translation(), fr[f"h{i}"].translation()] for i in range(1, snake.n_links + 1)])
-
-
-class SnakeArtist:
-    r"""Draws a :class:`~geomech.locomotion.snake.KinematicSnake` on matplotlib axes, and redraws it in place.
-
-    For each link ``i``: a thick translucent bar from ``f_i`` to ``h_i`` in the link's colour;
-    for each wheeled link a dark wheel at ``g_i``, rolling along the link, and (optionally)
-    its **axle line**, the dotted line through ``g_i`` along ``g_i``'s ``y`` axis; and
-    (optionally) the named frames ``h_i`` (front end), ``g_i`` (centre) and ``f_i`` (rear
-    end), each with its ``x`` axis solid and ``y`` axis dashed, as
-    :func:`geomech_book.plotting.draw_frame` draws frames.
-
-    Args:
-        ax: matplotlib axes.
-        snake: the snake.
-        frames: which kinds of frame to draw, a subset of ``("h", "g", "f")`` (``()`` for none).
-        axles: draw the wheels' axle lines.
-        labels: label the frames (``$g_1$``, ...).
-        frame_length: length of the drawn frame axes (default ``0.32 * mean(L)``).
-        axle_extent: half-length of the drawn axle lines (default ``4 * sum(L)``; the axes
-            clip them).
-        lw, link_alpha: width (points) and opacity of the link bars; ``lw=3.5, link_alpha=1``
-            draws the solid snake of the motion figures.
-        color: one colour for every link (e.g. grey for the snake at an earlier time);
-            None for :data:`LINK_COLORS`.
-        zorder: drawing order of the link bars (wheels and joints just above them).
-
-    Attributes:
-        links, wheels, axles: lists of artists, front to rear (axles and wheels for the
-            wheeled links only, in :attr:`~geomech.locomotion.snake.KinematicSnake.wheels` order);
-            joints: one ``Line2D`` of the joint markers.
-        frames: ``name -> {"x_axis", "y_axis", "origin", "label"}``.
-        data: what :meth:`update` drew last (``"alpha"``, ``"g_body"``, ``"frames"``,
-            ``"links"`` (``(N, 2, 2)``: rear end ``f_i`` to front end ``h_i``), ``"joints"``
-            (``(N - 1, 2)``), ``"axle_points"``, ``"axle_directions"``).
-
-    Example:
-        >>> import matplotlib; matplotlib.use("Agg")
-        >>> import matplotlib.pyplot as plt
-        >>> fig, ax = plt.subplots()
-        >>> art = SnakeArtist(ax, KinematicSnake.paper())
-        >>> d = art.update([0.3, -0.2])
-        >>> sorted(d["frames"])[:3]
-        ['f1', 'f2', 'f3']
-        >>> plt.close(fig)
-    """
-
-    def __init__(self, ax, snake: KinematicSnake, *, frames=("h", "g", "f"), axles: bool = True,
-                 labels: bool = True, frame_length: float | None = None, axle_extent: float | None = None,
-                 lw: float = 9.0, link_alpha: float = 0.35, color=None, zorder: float = 1.0):
-        where = "SnakeArtist"
-        self.snake = require_instance(snake, KinematicSnake, "snake", where=where)
-        frames = tuple(frames)
-        bad = [k for k in frames if k not in ("h", "g", "f")]
-        if bad:
-            raise ValueError(f"{where}: argument 'frames' must be a subset of ('h', 'g', 'f'), got {frames!r}")
-        from matplotlib.patches import Polygon
-
-        self.ax = ax
-        L = self.snake.link_lengths
-        scale = float(np.mean(L))
-        self.frame_length = 0.32 * scale if frame_length is None else float(frame_length)
-        self.axle_extent = 4.0 * float(np.sum(L)) if axle_extent is None else float(axle_extent)
-        # the wheel: a dark bar along the link, as wide as the link bar (lw points ~ 0.011 lw L)
-        half_width = float(np.clip(0.011 * lw, 0.03, 0.05))
-        self._wheel_outline = [
-            np.array([[-0.16, -half_width], [0.16, -half_width], [0.16, half_width], [-0.16, half_width]]) * scale
-            for _ in self.snake.wheels
-        ]
-        n = self.snake.n_links
-        self.links = []
-        for i in range(1, n + 1):
-            (line,) = ax.plot([], [], color=LINK_COLORS[(i - 1) % 6] if color is None else color, lw=lw,
-                              alpha=link_alpha, solid_capstyle="round", zorder=zorder)
-            self.links.append(line)
-        self.axles = []
-        if axles:
-            for w in self.snake.wheels:
-                (line,) = ax.plot([], [], color=LINK_COLORS[(w - 1) % 6], lw=1.1, ls=":", zorder=zorder + 0.3)
-                self.axles.append(line)
-        self.wheels = []
-        for k, _ in enumerate(self.snake.wheels):
-            patch = Polygon(self._wheel_outline[k], closed=True, facecolor=_WHEEL_COLOR,
-                            edgecolor=_WHEEL_COLOR, zorder=zorder + 0.5)
-            ax.add_patch(patch)
-            self.wheels.append(patch)
-        (self.joints,) = ax.plot([], [], "o", color="0.15", ms=4.5, zorder=zorder + 0.6)
-        self.frames = {}
-        self._label_offsets = {}
-        for i in range(1, n + 1):
-            col = LINK_COLORS[(i - 1) % 6]
-            for kind in frames:
-                name = f"{kind}{i}"
-                (x_axis,) = ax.plot([], [], color=col, lw=1.5, zorder=3)
-                (y_axis,) = ax.plot([], [], color=col, lw=1.5, ls="--", zorder=3)
-                (origin,) = ax.plot([], [], "o", color=col, ms=3, zorder=3)
-                label = None
-                if labels:
-                    label = ax.text(0, 0, f"${kind}_{{{i}}}$", color=col, ha="center", va="center",
-                                    fontsize=10, zorder=4)
-                self.frames[name] = {"x_axis": x_axis, "y_axis": y_axis, "origin": origin, "label": label}
-                # labels in the frame's own axes: h ahead-left, f behind-right, g right of the wheel
-                off = {"h": (-0.16, 0.2), "g": (0.12, -0.2), "f": (0.16, -0.2)}[kind]
-                self._label_offsets[name] = np.array(off) * scale
-        self.data = {}
-
-    def set_visible(self, visible: bool) -> None:
-        """Show or hide every artist of the snake."""
-        frame_artists = [a for art in self.frames.values() for a in art.values() if a is not None]
-        for artist in [*self.links, *self.axles, *self.wheels, self.joints, *frame_artists]:
-            artist.set_visible(visible)
-
-    def update(self, alpha, g_body: SE2 | None = None) -> dict:
-        """Redraw the snake at shape ``alpha`` with body pose ``g_body`` (identity by default).
-
-        Returns:
-            the drawn data (see :attr:`data`).
-        """
-        g = _as_pose(g_body, "SnakeArtist.update")
-        a = np.asarray(alpha, dtype=float)
-        if a.shape != (self.snake.n_joints,):
-            raise ValueError(
-                f"SnakeArtist.update: argument 'alpha' must have shape ({self.snake.n_joints},), got {a.shape}"
-            )
-        fr = self.snake.frames(a, g)
-        n = self.snake.n_links
-        links = link_segments(self.snake, a, g)
-        for line, (f, h) in zip(self.links, links):
-            line.set_data([f[0], h[0]], [f[1], h[1]])
-        points, dirs = snake_geometry.axle_lines(self.snake, a, g)
-        for k, line in enumerate(self.axles):
-            p, d = points[k], dirs[k]
-            ends = np.array([p - self.axle_extent * d, p + self.axle_extent * d])
-            line.set_data(ends[:, 0], ends[:, 1])
-        for k, (w, patch) in enumerate(zip(self.snake.wheels, self.wheels)):
-            patch.set_xy(fr[f"g{w}"] @ self._wheel_outline[k])
-        joints = np.array([fr[f"f{i}"].translation() for i in range(1, n)])
-        self.joints.set_data(joints[:, 0], joints[:, 1])
-        length = self.frame_length
-        for name, art in self.frames.items():
-            pose = fr[name]
-            o = pose @ np.zeros(2)
-            ex = pose @ np.array([length, 0.0])
-            ey = pose @ np.array([0.0, length])
-            art["x_axis"].set_data([o[0], ex[0]], [o[1], ex[1]])
-            art["y_axis"].set_data([o[0], ey[0]], [o[1], ey[1]])
-            art["origin"].set_data([o[0]], [o[1]])
-            if art["label"] is not None:
-                art["label"].set_position(tuple(pose @ self._label_offsets[name]))
-        self.data = {"alpha": a.copy(), "g_body": g, "frames": fr, "links": links, "joints": joints,
-                     "axle_points": points, "axle_directions": dirs}
-        return self.data
 
 
 def _limits(frames: dict, pad: float, min_aspect: float = 0.45):
@@ -250,7 +57,7 @@ def snake_figure(snake: KinematicSnake | None = None, alpha=None, g_body=None, *
         snake: the snake (the paper's three-link snake by default).
         alpha: its shape (default: ``0.45`` rad at every joint, alternating in sign).
         g_body: the body link's pose, an ``SE2`` or ``(x, y, theta)`` (identity by default).
-        frames: the kinds of frame to draw (see :class:`SnakeArtist`).
+        frames: the kinds of frame to draw (see :class:`~geomech_book.drawing.SnakeArtist`).
         axles: draw the axle lines.
         title: the axes title.
         figsize: the figure size in inches (default: 8 inches wide, the height to fit).

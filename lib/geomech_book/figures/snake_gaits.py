@@ -10,6 +10,9 @@ Conventions: the paper prints the gait's phase "25" without a unit, so the figur
 both readings, ``geomech.paper_gait("25deg")`` and ``geomech.paper_gait("25rad")``
 (:data:`PHASES`). The "points 1-5" of the paper are taken at ``t = 0, T/4, T/2, 3T/4, T``
 (:func:`geomech.locomotion.connection_fields.gait_points`).
+
+The snakes, the connection vector fields, the singular set and the gaits are drawn by
+:mod:`geomech_book.drawing` (``draw_gait`` is also importable from here).
 """
 
 from __future__ import annotations
@@ -18,9 +21,8 @@ import numpy as np
 
 from geomech.locomotion import connection_fields
 from geomech.locomotion.gaits import Gait, paper_gait
-from geomech_book.figures.snake_frames import SnakeArtist, link_segments
+from geomech_book.drawing import SnakeArtist, draw_connection_field, draw_gait, draw_singular_set, link_segments
 from geomech_book.plotting import pyplot, OKABE_ITO
-from geomech.se2 import SE2
 from geomech.locomotion.snake import KinematicSnake
 
 __all__ = [
@@ -28,7 +30,6 @@ __all__ = [
     "PHASE_LABELS",
     "GAIT_COLORS",
     "paper_gaits",
-    "draw_gait",
     "figure8",
     "figure9",
     "connection_field_figure",
@@ -48,8 +49,6 @@ PHASE_LABELS = {
 }
 #: Colours of the gait curves, by reading (the paper draws its gait in green).
 GAIT_COLORS = {"25deg": OKABE_ITO["green"], "25rad": OKABE_ITO["orange"]}
-ARROW_COLOR = OKABE_ITO["blue"]
-SINGULAR_COLOR = "0.35"
 _TEX = {"x": "x", "y": "y", "theta": r"\theta"}
 
 
@@ -149,62 +148,32 @@ def figure9(phases=PHASES, periods: int = 2):
 
 
 # ---------------------------------------------------------------------- Figures 10-12
-def draw_gait(ax, gait: Gait, color, points: bool = True, label=None, samples: int = 256, arrows: int = 3) -> dict:
-    r"""Draw a gait's loop in shape space (degrees) with arrows for its sense and points 1-5.
-
-    Returns:
-        dict of artists ``"line"``, ``"arrows"`` (list), ``"points"`` (Line2D or None),
-        ``"labels"`` (list of Text) and the data ``"t"``, ``"alpha"``, ``"points_t"``,
-        ``"points_alpha"`` (radians).
-    """
-    t, a = connection_fields.gait_curve(gait, samples)
-    deg = np.degrees(a)
-    (line,) = ax.plot(deg[:, 0], deg[:, 1], color=color, lw=2.2, label=label, zorder=4)
-    arrow_artists = []
-    for k in range(arrows):
-        i = int((k + 0.15) * samples / arrows)
-        arrow_artists.append(ax.annotate("", xy=deg[i + 1], xytext=deg[i - 1],
-                                         arrowprops=dict(arrowstyle="-|>", color=color, lw=2, mutation_scale=16),
-                                         zorder=5))
-    out = {"line": line, "arrows": arrow_artists, "points": None, "labels": [], "t": t, "alpha": a}
-    tp, ap = connection_fields.gait_points(gait)
-    out["points_t"], out["points_alpha"] = tp, ap
-    if points:
-        pd = np.degrees(ap)
-        (pts,) = ax.plot(pd[:4, 0], pd[:4, 1], "o", color="black", ms=5, zorder=6)
-        out["points"] = pts
-        centre = np.degrees(a.mean(axis=0))
-        for k in range(4):
-            text = "1, 5" if k == 0 else str(k + 1)
-            d = pd[k] - centre
-            d = d / (np.linalg.norm(d) + 1e-12) * 7.0
-            out["labels"].append(ax.annotate(text, pd[k], xytext=(pd[k] + d), fontsize=9, ha="center",
-                                             va="center", zorder=7,
-                                             bbox=dict(boxstyle="round,pad=0.15", fc="white", ec="none", alpha=0.8)))
-    return out
-
-
-def _singular_line(ax, limit_deg):
-    (ln,) = ax.plot([-limit_deg, limit_deg], [-limit_deg, limit_deg], color=SINGULAR_COLOR, lw=1.4, ls="--",
-                    zorder=3, label=r"singular set $D = 0$ ($\alpha_1 = \alpha_2$)")
-    return ln
+def _label_diagonal(lines):
+    """Label the singular set as the diagonal ``alpha_1 = alpha_2`` when it is (the paper's snake)."""
+    if lines and all(np.allclose(ln.get_xdata(), ln.get_ydata()) for ln in lines):
+        lines[0].set_label(r"singular set $D = 0$ ($\alpha_1 = \alpha_2$)")
+    return lines
 
 
 def connection_field_figure(component, gaits=None, snake: KinematicSnake | None = None, limit_deg: float = 80.0,
                             n: int = 25, background: bool = False):
     r"""The connection vector field of one body-velocity component with gait loops on it.
 
-    One panel per gait (default: both readings of the paper's gait): the arrows are row
-    ``component`` of ``A(alpha)`` on an ``n x n`` grid, lengths compressed by
-    :func:`~geomech.locomotion.connection_fields.field_arrows` (the field is infinite on the diagonal),
-    the singular set ``alpha_1 = alpha_2`` dashed, the gait with arrows for its sense and the
-    points 1-5. With ``background=True`` the component's height function
+    One panel per gait (default: both readings of the paper's gait), drawn by
+    :func:`~geomech_book.drawing.draw_connection_field` and
+    :func:`~geomech_book.drawing.draw_gait`: the arrows are row ``component`` of ``A(alpha)``
+    on an ``n x n`` grid, lengths compressed by
+    :func:`~geomech.locomotion.connection_fields.field_arrows` (the field is infinite on the
+    singular set), the singular set ``D = 0`` dashed (the diagonal ``alpha_1 = alpha_2`` for
+    the paper's snake), the gait with arrows for its sense and the points 1-5. With
+    ``background=True`` the component's height function
     (:func:`~geomech.locomotion.connection_fields.height_functions`) is shaded underneath.
 
     Returns:
         the Figure; ``fig.data`` holds ``"component"``, ``"grid"`` (radians, ``(n, n, 2)``),
         ``"field"`` (raw, ``(n, n, 2)``), ``"arrows"`` (drawn, ``(n, n, 2)``), ``"quivers"``
-        (the artists) and ``"gaits"`` (label -> the data of :func:`draw_gait`).
+        (the artists) and ``"gaits"`` (label -> the data of
+        :func:`~geomech_book.drawing.draw_gait`).
     """
     where = "connection_field_figure"
     k = connection_fields.component_index(component)
@@ -212,13 +181,8 @@ def connection_field_figure(component, gaits=None, snake: KinematicSnake | None 
     gaits = _gait_dict(gaits, where)
     snake = KinematicSnake.paper() if snake is None else snake
     plt = pyplot()
-    grid = connection_fields.shape_grid(np.radians(limit_deg), n)
-    field = connection_fields.connection_field(snake, grid, name)
-    spacing = 2 * limit_deg / (n - 1)
-    arrows = connection_fields.field_arrows(field, spacing)
-    deg = np.degrees(grid)
     fig, axes = plt.subplots(1, len(gaits), figsize=(5.0 * len(gaits) + 0.4, 5.0), squeeze=False)
-    data = {"component": name, "grid": grid, "field": field, "arrows": arrows, "quivers": [], "gaits": {}}
+    data = {"component": name, "quivers": [], "gaits": {}}
     height = None
     if background:
         fine = connection_fields.shape_grid(np.radians(limit_deg), 161)
@@ -230,16 +194,12 @@ def connection_field_figure(component, gaits=None, snake: KinematicSnake | None 
             fd = np.degrees(fine)
             mesh = ax.pcolormesh(fd[..., 0], fd[..., 1], np.ma.masked_invalid(height), cmap="PuOr_r",
                                  norm=norm, shading="auto", zorder=0)
-        q = ax.quiver(deg[..., 0], deg[..., 1], arrows[..., 0], arrows[..., 1], color=ARROW_COLOR,
-                      angles="xy", scale_units="xy", scale=1.0, width=0.0035, zorder=2)
-        data["quivers"].append(q)
-        _singular_line(ax, limit_deg)
+        drawn = draw_connection_field(ax, snake, name, np.radians(limit_deg), n)
+        _label_diagonal(drawn.singular)
+        data.update(grid=drawn.grid, field=drawn.data["field"], arrows=drawn.data["arrows"])
+        data["quivers"].append(drawn.quiver)
         data["gaits"][label] = draw_gait(ax, gait, _color(label, i), label="gait")
-        ax.set_xlim(-limit_deg, limit_deg)
-        ax.set_ylim(-limit_deg, limit_deg)
-        ax.set_aspect("equal")
-        ax.set_xlabel(r"$\alpha_1$ (deg)")
-        ax.set_ylabel(r"$\alpha_2$ (deg)")
+        field = drawn.data["field"]
         ax.set_title(_title(label), fontsize=10)
         if name == "y" and np.all(field[np.isfinite(field)] == 0):
             ax.text(0.97, 0.03, r"$\vec{\mathbb{A}}^{\,y} \equiv 0$: no arrows", transform=ax.transAxes, ha="right",
@@ -280,7 +240,7 @@ def shapes_at_points_figure(phases=PHASES, snake: KinematicSnake | None = None):
     Returns:
         the Figure; ``fig.data[reading]`` holds ``"t"`` ``(5,)``, ``"alpha"`` ``(5, 2)`` and
         ``"segments"`` (five ``(3, 2, 2)`` link segments,
-        :func:`geomech_book.figures.snake_frames.link_segments`).
+        :func:`geomech_book.drawing.link_segments`).
     """
     plt = pyplot()
     snake = KinematicSnake.paper() if snake is None else snake
@@ -344,7 +304,7 @@ def height_functions_figure(gaits=None, snake: KinematicSnake | None = None, lim
         m = ax.pcolormesh(deg[..., 0], deg[..., 1], np.ma.masked_invalid(Z), cmap="PuOr_r", norm=_height_norm(Z),
                           shading="auto")
         fig.colorbar(m, ax=ax, shrink=0.8)
-        _singular_line(ax, limit_deg)
+        _label_diagonal(draw_singular_set(ax, snake, np.radians(limit_deg)))
         for i, (label, gait) in enumerate(gaits.items()):
             draw_gait(ax, gait, _color(label, i), points=False, label=_title(label), arrows=2)
         ax.set_aspect("equal")

@@ -15,7 +15,7 @@ from geomech_book.demos import motion as motion_demos
 from geomech.locomotion.gaits import Gait
 from geomech_book.plotting import pyplot, OKABE_ITO
 from geomech.locomotion.snake import KinematicSnake
-from geomech_book.figures.snake_frames import SnakeArtist, link_segments
+from geomech_book.drawing import SnakeArtist, link_segments
 from geomech_book.figures.snake_gaits import PHASE_LABELS, PHASES, paper_gaits
 
 __all__ = [
@@ -61,7 +61,7 @@ def figure13(phases=PHASES, snake: KinematicSnake | None = None, steps_per_perio
         the Figure; ``fig.data[reading]`` holds ``"trajectory"`` (a :class:`~geomech.locomotion.reconstruction.Trajectory`),
         ``"points_t"`` ``(5,)``, ``"poses"`` (``SE2`` of batch ``(5, 3)``, the link centres, true
         world poses), ``"segments"`` (five ``(3, 2, 2)`` link segments,
-        :func:`~geomech_book.figures.snake_frames.link_segments`, true world coordinates) and ``"row_offsets"`` ``(5,)``.
+        :func:`~geomech_book.drawing.link_segments`, true world coordinates) and ``"row_offsets"`` ``(5,)``.
     """
     from geomech.se2 import SE2
 

@@ -144,7 +144,8 @@ class PrintedEquation:
             ``doit()`` for the comparison).
         derived: a zero-argument callable computing the same quantity from first principles
             with :mod:`geomech.symbolic`; for ``kind == "claim"`` it returns a sequence of
-            :class:`Claim`.
+            :class:`Claim`. A last product may be left unsimplified
+            (:class:`~geomech_book.paper.derivations.Unsimplified`): it is simplified where shown.
         kind: ``"equality"`` or ``"claim"`` (see :data:`COMPARISON_KINDS`).
         typographic_fixes: each plainly typographic slip corrected in the transcription.
         error_kind: ``None`` if the record's author found the printed form correct, else a

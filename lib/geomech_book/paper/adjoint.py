@@ -47,6 +47,7 @@ __all__ = ["NUMBERS"]
 _POSE = (x, y, theta)
 _RATES = (xdot, ydot, thetadot)
 _simp = symbolic.simplify_matrix
+_raw = derivations.Unsimplified  # a last product: simplified only where shown
 
 #: The records this module registers.
 NUMBERS = ("(85) frame", "(89)", "(90)", "(92)")
@@ -66,8 +67,8 @@ def _xi_s() -> sp.Matrix:
 
 def _claims_89():
     g, G_dot = derivations.g(), derivations.g_dot_matrix()
-    g_xib = _simp(g * symbolic.hat(_xi_b()))
-    xis_g = _simp(symbolic.hat(_xi_s()) * g)
+    g_xib = _raw(g * symbolic.hat(_xi_b()))
+    xis_g = _raw(symbolic.hat(_xi_s()) * g)
     # both sides equal g_dot, hence each other
     return [
         Claim(r"\dot g", G_dot, r"g\,\hat\xi^b", g_xib),
@@ -78,13 +79,13 @@ def _claims_89():
 def _claims_90():
     g = derivations.g()
     return [Claim(r"\hat\xi^b", symbolic.hat(_xi_b()), r"g^{-1} \hat\xi^s g",
-                  _simp(symbolic.inverse(g) * symbolic.hat(_xi_s()) * g))]
+                  _raw(derivations.g_inv() * symbolic.hat(_xi_s()) * g))]
 
 
 def _claims_92():
     g = derivations.g()
     return [Claim(r"\hat\xi^s", symbolic.hat(_xi_s()), r"g\, \hat\xi^b g^{-1}",
-                  _simp(g * symbolic.hat(_xi_b()) * symbolic.inverse(g)))]
+                  _raw(g * symbolic.hat(_xi_b()) * derivations.g_inv()))]
 
 
 @functools.cache
@@ -96,7 +97,7 @@ def _origin_point_velocity() -> sp.Matrix:
 def _claims_85():
     v_world = _origin_point_velocity()
     R = derivations.g()[:2, :2]
-    v_body = _simp(R.T * v_world)
+    v_body = _raw(R.T * v_world)
     linear = _xi_s()[:2, 0]
     return [
         Claim(r"(\xi^s_1, \xi^s_2)", linear,

@@ -3,7 +3,9 @@ r"""The derivations shared by the records of :mod:`geomech_book.paper`, each def
 Every function computes from definitions with :mod:`geomech.symbolic` (products, inverses,
 Jacobians, time derivatives, conjugation, the matrix exponential); none types a closed form
 in. Each is cached, so a derivation used by several records (``g^-1``, ``Ad_g``,
-``exp(t xi)``) is computed once per session.
+``exp(t xi)``) is computed once per session. A record's last product is wrapped in
+:class:`Unsimplified` instead of being simplified: the engine compares it as it is, and the
+report simplifies it only if it shows it (in the book, only the errors are shown).
 """
 
 from __future__ import annotations
@@ -13,11 +15,21 @@ import functools
 import sympy as sp
 
 from geomech import symbolic
+from geomech_book.demos import exponential_symbolic
 from geomech_book.paper.symbols import (
     ACTOR, POSE, RATES, beta, t, theta, u, v, x, xi_b, xi_s, xi_theta, xi_x, xi_y, y,
 )
 
 simplify = symbolic.simplify_matrix
+
+
+class Unsimplified(sp.ImmutableDenseMatrix):
+    """A derived matrix multiplied out but not simplified (wrap a derivation's last product in it).
+
+    The engine (:mod:`geomech_book.errata`) compares it as it is; the report simplifies it only
+    where it is shown, for an erratum. The records that are right, most of them, never pay for
+    the simplification.
+    """
 
 
 @functools.cache
@@ -147,10 +159,10 @@ def conj_spatial_from_body() -> sp.Matrix:
     return simplify(g() * symbolic.hat(xi_b) * g_inv())
 
 
-@functools.cache
 def exp_t() -> sp.Matrix:
-    """exp(t hat(xi)) by sympy's matrix exponential (paper eq. (44), Appendix B)."""
-    return symbolic.exp((xi_x, xi_y, xi_theta), t)
+    """exp(t hat(xi)) by sympy's matrix exponential (paper eq. (44), Appendix B), computed once
+    with the chapter's (:func:`geomech_book.demos.exponential_symbolic.matrix_exp`)."""
+    return exponential_symbolic.matrix_exp((xi_x, xi_y, xi_theta), t)
 
 
 @functools.cache

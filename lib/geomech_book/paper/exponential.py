@@ -58,6 +58,7 @@ NUMBERS = (
 )
 
 _dt = exponential_symbolic.dt
+_raw = derivations.Unsimplified  # a last product: simplified only where shown
 _XI = (xi_x, xi_y, xi_theta)
 _FIX_DELTA_T = r"the denominator $\delta_t$ read as $\delta t$"
 
@@ -91,25 +92,25 @@ def _at_dt0() -> dict:
 def _printed_numerator_30() -> sp.Matrix:
     """g^-1(t) g(t+dt) - g^-1 g_delta at dt = 0, with g_delta = g^-1(t) g(t+dt) (eq. (28))."""
     f = _at_dt0()
-    return symbolic.simplify_matrix(derivations.g_inv() * f["later"] - derivations.g_inv() * f["right"])
+    return _raw(derivations.g_inv() * f["later"] - derivations.g_inv() * f["right"])
 
 
 def _printed_numerator_31() -> sp.Matrix:
     """g(t+dt) - g_delta at dt = 0: the numerator left after g^-1(t) is factored out in (31)."""
     f = _at_dt0()
-    return symbolic.simplify_matrix(f["later"] - f["right"])
+    return _raw(f["later"] - f["right"])
 
 
 def _printed_numerator_32() -> sp.Matrix:
     """g(t+dt) g^-1(t) - g_delta g^-1(t) at dt = 0, g_delta the left displacement g(t+dt) g^-1(t)."""
     f = _at_dt0()
-    return symbolic.simplify_matrix(f["later"] * derivations.g_inv() - f["left"] * derivations.g_inv())
+    return _raw(f["later"] * derivations.g_inv() - f["left"] * derivations.g_inv())
 
 
 def _printed_numerator_33() -> sp.Matrix:
     """(g(t+dt) - g_delta) g^-1(t) at dt = 0."""
     f = _at_dt0()
-    return symbolic.simplify_matrix((f["later"] - f["left"]) * derivations.g_inv())
+    return _raw((f["later"] - f["left"]) * derivations.g_inv())
 
 
 def _numerator_29(side: str) -> sp.Matrix:
@@ -134,7 +135,7 @@ def _frame_along_curve() -> sp.Matrix:
     rot = exponential_symbolic.matrix_exp((0, 0, 1), theta).subs(theta, _tf[2])
     trans = sp.eye(3)
     trans[0, 2], trans[1, 2] = _tf[0], _tf[1]
-    return symbolic.simplify_matrix(trans * rot)
+    return _raw(trans * rot)
 
 
 _add(
@@ -157,7 +158,7 @@ _add(
     _statement(r"g_\delta", r"g^{-1}(t)\, g(t+\delta t)"),
     lambda: [
         Claim(r"g(t)\, g_\delta,\ g(t+\delta t) = g(x^+, y^+, \theta^+)",
-              symbolic.simplify_matrix(derivations.g() * (derivations.g_inv() * _g_plus())),
+              _raw(derivations.g() * (derivations.g_inv() * _g_plus())),
               r"g(t+\delta t)\ \text{(}g_\delta\text{ is the right shift of the text)}", _g_plus()),
         Claim(r"g_\delta\big\vert_{\delta t = 0}", _at_dt0()["right"], "e", sp.eye(3)),
     ],
@@ -209,7 +210,7 @@ _add(
         Claim(r"\left(g(t+\delta t) - g_\delta\right)\big\vert_{\delta t = 0}\ \text{(printed numerator)}",
               _printed_numerator_31(),
               _NUM29_RIGHT, _numerator_29("right")),
-        Claim(r"g^{-1}(t)\, \dot g(t)", symbolic.simplify_matrix(derivations.g_inv() * _g_dot()),
+        Claim(r"g^{-1}(t)\, \dot g(t)", _raw(derivations.g_inv() * _g_dot()),
               r"\lim_{\delta t \to 0} \frac{g_\delta - e}{\delta t}\ \text{(29)}", exponential_symbolic.group_velocity("right")),
     ],
     kind="claim",
@@ -252,7 +253,7 @@ _add(
         Claim(r"\left(g(t+\delta t) - g_\delta\right) g^{-1}(t)\big\vert_{\delta t = 0}"
               r"\ \text{(printed numerator)}", _printed_numerator_33(),
               _NUM29_LEFT, _numerator_29("left")),
-        Claim(r"\dot g(t)\, g^{-1}(t)", symbolic.simplify_matrix(_g_dot() * derivations.g_inv()),
+        Claim(r"\dot g(t)\, g^{-1}(t)", _raw(_g_dot() * derivations.g_inv()),
               r"\lim_{\delta t \to 0} \frac{g_\delta - e}{\delta t}\ \text{(29), left displacement}",
               exponential_symbolic.group_velocity("left")),
     ],
@@ -351,7 +352,7 @@ def _along_curve(printed) -> sp.Matrix:
     """The printed expression with (delta_x, delta_y, delta_theta) of a curve leaving e with velocity xi."""
     inc = exponential_symbolic.increments_along_curve(_XI)
     value = printed.subs(dict(zip(_DELTAS, inc))).doit()
-    return symbolic.simplify_matrix(sp.Matrix(value))
+    return _raw(value)
 
 
 def _curve_claims(printed, eq: str):
@@ -480,8 +481,8 @@ def _ivp_claims(side: str):
     rhs = xi_hat * g_t if side == "left" else g_t * xi_hat
     rhs_label = r"\hat\xi^s g(t)" if side == "left" else r"g(t)\, \hat\xi^b"
     return [
-        Claim(r"\frac{d}{dt} g(t) - " + rhs_label, symbolic.simplify_matrix(g_t.diff(t) - rhs), "0", sp.zeros(3, 3)),
-        Claim(r"g(t)\big\vert_{t = 0}", symbolic.simplify_matrix(g_t.subs(t, 0)), "g(0)", _G0),
+        Claim(r"\frac{d}{dt} g(t) - " + rhs_label, _raw(g_t.diff(t) - rhs), "0", sp.zeros(3, 3)),
+        Claim(r"g(t)\big\vert_{t = 0}", _raw(g_t.subs(t, 0)), "g(0)", _G0),
     ]
 
 
@@ -507,7 +508,7 @@ def _exp_in_se2_claims():
     E = exponential_symbolic.matrix_exp(_XI).subs(t, 1)
     R = E[:2, :2]
     return [
-        Claim(r"R^\mathsf{T} R\ \text{of}\ \exp(\hat\xi)", symbolic.simplify_matrix(R.T * R), "I", sp.eye(2)),
+        Claim(r"R^\mathsf{T} R\ \text{of}\ \exp(\hat\xi)", _raw(R.T * R), "I", sp.eye(2)),
         Claim(r"\det R", sp.simplify(R.det()), "1", sp.Integer(1)),
         Claim(r"\text{last row of}\ \exp(\hat\xi)", E[2, :], r"(0, 0, 1)", sp.Matrix([[0, 0, 1]])),
     ]
@@ -527,7 +528,7 @@ _add(
     lambda: [Claim(
         rf"T_{_ORDER_49}\left[\exp(t\hat\xi)\right] - \sum_{{k=0}}^{{{_ORDER_49}}} \frac{{(t\hat\xi)^k}}{{k!}}"
         rf"\ \text{{(}}T_{_ORDER_49}\text{{: Taylor polynomial in }} t\text{{ of the closed form)}}",
-        symbolic.simplify_matrix(exponential_symbolic.exp_taylor(_XI, _ORDER_49) - exponential_symbolic.exp_series(_XI, _ORDER_49 + 1, t)),
+        _raw(exponential_symbolic.exp_taylor(_XI, _ORDER_49) - exponential_symbolic.exp_series(_XI, _ORDER_49 + 1, t)),
         "0", sp.zeros(3, 3),
     )],
     kind="claim",

@@ -51,6 +51,7 @@ _RATES = (paper.xdot, paper.ydot, paper.thetadot)
 NUMBERS = ("(24)", "(25)", "(52)", "(53)", "(54)", "(55)", "(67)", "(68)", "(69)", "(85)", "(86)")
 
 _simp = symbolic.simplify_matrix
+_raw = derivations.Unsimplified  # a last product: simplified only where shown
 
 
 @functools.lru_cache(maxsize=32)
@@ -100,14 +101,14 @@ def lifted_action_from_velocities(action: str, g_xyt=_POSE, h_xyt=_ACTOR, rates=
 # ----------------------------------------------------------------------------- derivations
 @functools.cache
 def _hg_inv() -> sp.Matrix:
-    """(h g)^-1 = g^-1 h^-1 (inverting the 3x3 product directly leaves sympy a mess)."""
-    return symbolic.compose(derivations.g_inv(), derivations.h_inv())
+    """(h g)^-1 = g^-1 h^-1, multiplied out (inverting the 3x3 product directly leaves sympy a mess)."""
+    return derivations.g_inv() * derivations.h_inv()
 
 
 @functools.cache
 def _gh_inv() -> sp.Matrix:
-    """(g h)^-1 = h^-1 g^-1."""
-    return symbolic.compose(derivations.h_inv(), derivations.g_inv())
+    """(g h)^-1 = h^-1 g^-1, multiplied out."""
+    return derivations.h_inv() * derivations.g_inv()
 
 
 # The matrix velocities of g(t), h g(t) and g(t) h are the ones geomech_book.paper derives for
@@ -163,8 +164,8 @@ def _register_all() -> None:
         "(52)", "2.9", "ġ = g ξᵇ, so ξᵇ = g⁻¹ ġ (the body velocity)",
         _eq(r"\dot g", r"g \xi^b"),
         lambda: [
-            Claim(r"\dot g", _g_dot(), r"g\,\hat\xi^b", _simp(derivations.g() * _xi_b_hat())),
-            Claim(_XIB, _xi_b_hat(), r"g^{-1}\dot g", _simp(derivations.g_inv() * _g_dot())),
+            Claim(r"\dot g", _g_dot(), r"g\,\hat\xi^b", _raw(derivations.g() * _xi_b_hat())),
+            Claim(_XIB, _xi_b_hat(), r"g^{-1}\dot g", _raw(derivations.g_inv() * _g_dot())),
         ],
         kind="claim",
         printed_latex=r"\dot{g} = g \xi^{b} \Rightarrow \xi^{b} = g^{-1} \dot{g}",
@@ -173,8 +174,8 @@ def _register_all() -> None:
         "(53)", "2.9", "(hg)˙ = h g ξᵇ, so ξᵇ = (hg)⁻¹(hg)˙: L_h keeps the body velocity",
         _eq(r"(\dot{hg})", r"h g \xi^b"),
         lambda: [
-            Claim(r"(\dot{hg})", _hg_dot(), r"h g\,\hat\xi^b", _simp(derivations.hg() * _xi_b_hat())),
-            Claim(_XIB, _xi_b_hat(), r"(h g)^{-1}(\dot{hg})", _simp(_hg_inv() * _hg_dot())),
+            Claim(r"(\dot{hg})", _hg_dot(), r"h g\,\hat\xi^b", _raw(derivations.hg() * _xi_b_hat())),
+            Claim(_XIB, _xi_b_hat(), r"(h g)^{-1}(\dot{hg})", _raw(_hg_inv() * _hg_dot())),
         ],
         kind="claim",
         printed_latex=(
@@ -188,23 +189,23 @@ def _register_all() -> None:
     add(
         "(54)", "2.9", "(hg)⁻¹(hg)˙ = g⁻¹ ġ",
         _eq(r"(h g)^{-1}(\dot{hg})", r"g^{-1}\dot g"),
-        lambda: [Claim(r"(h g)^{-1}(\dot{hg})", _simp(_hg_inv() * _hg_dot()),
-                       r"g^{-1}\dot g", _simp(derivations.g_inv() * _g_dot()))],
+        lambda: [Claim(r"(h g)^{-1}(\dot{hg})", _raw(_hg_inv() * _hg_dot()),
+                       r"g^{-1}\dot g", _raw(derivations.g_inv() * _g_dot()))],
         kind="claim",
     )
     add(
         "(55)", "2.9", "(hg)˙ = [(hg) g⁻¹] ġ",
         _eq(r"(\dot{hg})", r"\left[(h g) g^{-1}\right]\dot g"),
         lambda: [Claim(r"(\dot{hg})", _hg_dot(), r"\left[(h g) g^{-1}\right]\dot g",
-                       _simp(_simp(derivations.hg() * derivations.g_inv()) * _g_dot()))],
+                       _raw(derivations.hg() * derivations.g_inv() * _g_dot()))],
         kind="claim",
     )
     add(
         "(67)", "2.9", "ġ = ξˢ g, so ξˢ = ġ g⁻¹ (the spatial velocity)",
         _eq(r"\dot g", r"\xi^s g"),
         lambda: [
-            Claim(r"\dot g", _g_dot(), r"\hat\xi^s g", _simp(_xi_s_hat() * derivations.g())),
-            Claim(_XIS, _xi_s_hat(), r"\dot g\, g^{-1}", _simp(_g_dot() * derivations.g_inv())),
+            Claim(r"\dot g", _g_dot(), r"\hat\xi^s g", _raw(_xi_s_hat() * derivations.g())),
+            Claim(_XIS, _xi_s_hat(), r"\dot g\, g^{-1}", _raw(_g_dot() * derivations.g_inv())),
         ],
         kind="claim",
         printed_latex=r"\dot{g} = \xi^{s} g \Rightarrow \xi^{s} = \dot{g} g^{-1}",
@@ -213,8 +214,8 @@ def _register_all() -> None:
         "(68)", "2.9", "(gh)˙ = ξˢ g h, solved for ξˢ",
         _eq(r"(\dot{gh})", r"\xi^s g h"),
         lambda: [
-            Claim(r"(\dot{gh})", _gh_dot(), r"\hat\xi^s g h", _simp(_xi_s_hat() * derivations.gh())),
-            Claim(r"\hat\xi^s\,(g \dot g)", _simp(_xi_s_hat() * derivations.g() * _g_dot()),
+            Claim(r"(\dot{gh})", _gh_dot(), r"\hat\xi^s g h", _raw(_xi_s_hat() * derivations.gh())),
+            Claim(r"\hat\xi^s\,(g \dot g)", _raw(_xi_s_hat() * derivations.g() * _g_dot()),
                   r"g h", derivations.gh()),
         ],
         kind="claim",
@@ -232,8 +233,8 @@ def _register_all() -> None:
     add(
         "(69)", "2.9", "(gh)˙ (gh)⁻¹ = ġ g⁻¹",
         _eq(r"(\dot{gh})(g h)^{-1}", r"\dot g\, g^{-1}"),
-        lambda: [Claim(r"(\dot{gh})(g h)^{-1}", _simp(_gh_dot() * _gh_inv()),
-                       r"\dot g\, g^{-1}", _simp(_g_dot() * derivations.g_inv()))],
+        lambda: [Claim(r"(\dot{gh})(g h)^{-1}", _raw(_gh_dot() * _gh_inv()),
+                       r"\dot g\, g^{-1}", _raw(_g_dot() * derivations.g_inv()))],
         kind="claim",
     )
 
@@ -252,9 +253,10 @@ def _register_all() -> None:
         "(86)", "2.10", "the claim ġ = (T_gR_g⁻¹)⁻¹ ξˢ = T_eR_g ξˢ (repeats eq. (81))",
         sp.Eq(sp.Inverse(_sym(r"T_g R_{g^{-1}}")), _sym(r"T_e R_g"), evaluate=False),
         lambda: [
-            Claim(r"(T_g R_{g^{-1}})^{-1}", _simp(symbolic.TgRginv(_POSE).inv()), r"T_e R_g", symbolic.TeRg(_POSE)),
+            Claim(r"(T_g R_{g^{-1}})^{-1}", _raw(symbolic.TgRginv(_POSE).inv()),
+                  r"T_e R_g", symbolic.TeRg(_POSE)),
             Claim(r"\dot g", sp.Matrix(_RATES), r"T_e R_g\, \xi^s",
-                  _simp(symbolic.TeRg(_POSE) * symbolic.spatial_velocity(_POSE, _RATES))),
+                  _raw(symbolic.TeRg(_POSE) * symbolic.spatial_velocity(_POSE, _RATES))),
         ],
         kind="claim",
         printed_latex=(

@@ -18,9 +18,13 @@ from __future__ import annotations
 
 import dataclasses
 
+import sympy as sp
+
+from geomech import symbolic
 from geomech_book import paper
 from geomech_book.errata import N_POINTS, TOLERANCE, Verdict, check
 from geomech_book.paper import PrintedEquation
+from geomech_book.paper.derivations import Unsimplified
 
 __all__ = [
     "printed_latex",
@@ -38,7 +42,7 @@ __all__ = [
 ]
 
 _METHOD_TEXT = {
-    "simplify": "sympy simplification of the difference to 0",
+    "simplify": "exact simplification of the difference to 0",
     "numeric": f"numeric evaluation at {N_POINTS} random points (tolerance {TOLERANCE:g})",
     "shape": "shape (the two sides are objects of different shapes)",
     "reading": "reading the sentence (no computation can check it)",
@@ -73,6 +77,12 @@ def correct_latex(eq: PrintedEquation) -> str:
     return cache["correct_latex"]
 
 
+def _shown(value):
+    """A derived value as shown: an :class:`~geomech_book.paper.derivations.Unsimplified` product
+    simplified (:func:`geomech.symbolic.simplify_matrix`) here, where it is shown, and only here."""
+    return symbolic.simplify_matrix(sp.Matrix(value)) if isinstance(value, Unsimplified) else value
+
+
 def _correct_latex(eq: PrintedEquation) -> str:
     if eq.kind == "reading":
         return ""
@@ -83,11 +93,11 @@ def _correct_latex(eq: PrintedEquation) -> str:
         for claim, ok in zip(derived, eq._cache["claims_hold"]):  # type: ignore[attr-defined]
             rel = "=" if ok else r"\neq"
             lines.append(
-                f"& {claim.lhs_label} = {_latex(claim.lhs)} \\\\ {rel}\\ & {claim.rhs_label} = "
-                f"{_latex(claim.rhs)}"
+                f"& {claim.lhs_label} = {_latex(_shown(claim.lhs))} \\\\ {rel}\\ & {claim.rhs_label} = "
+                f"{_latex(_shown(claim.rhs))}"
             )
         return r"\begin{aligned}" + r" \\[1ex] ".join(lines) + r"\end{aligned}"
-    body = _latex(derived)
+    body = _latex(_shown(derived))
     return f"{eq.lhs_latex} = {body}" if eq.lhs_latex else body
 
 

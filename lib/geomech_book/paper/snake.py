@@ -49,7 +49,7 @@ import sympy as sp
 from geomech_book import paper
 from geomech.symbolic import snake as snake_symbolic
 from geomech import symbolic
-from geomech_book.paper import Claim, PrintedEquation
+from geomech_book.paper import Claim, PrintedEquation, derivations
 from geomech_book.paper.transcribe import column as _col, matrix as _M, named as _sym
 
 __all__ = ["NUMBERS", "y_acceleration_at_start"]
@@ -160,8 +160,9 @@ def _frame(name: str):
 
 
 def _frame_relative(frame: str, to: str):
-    """The pose of ``frame`` relative to ``to``: ``to^-1 frame``."""
-    return lambda: symbolic.compose(symbolic.inverse(snake_symbolic.frames()[to]), snake_symbolic.frames()[frame])
+    """The pose of ``frame`` relative to ``to``: ``to^-1 frame`` (multiplied out, simplified where shown)."""
+    frames = snake_symbolic.frames
+    return lambda: derivations.Unsimplified(symbolic.inverse(frames()[to]) * frames()[frame])
 
 
 def _velocity(name: str):

@@ -37,7 +37,7 @@ Curves, tangent vectors and the tangent bundle (Sections 2.5-2.6)
 
 Example:
     >>> import numpy as np
-    >>> from geomech import manifolds
+    >>> from geomech_book import manifolds
     >>> north, south = manifolds.StereographicChart("north"), manifolds.StereographicChart("south")
     >>> p = np.array([0.6, 0.0, 0.8])
     >>> north.coordinates(p), south.coordinates(p)

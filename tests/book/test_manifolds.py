@@ -1,4 +1,4 @@
-"""Charts, transition maps, embeddings and tangent vectors (geomech.manifolds); the chapter demos too.
+"""Charts, transition maps, embeddings and tangent vectors (geomech_book.manifolds); the chapter demos too.
 
 The chapter's demonstrations (geomech_book.demos.manifolds: the arm, torus lines, the blocks of
 Section 2.2) are tested here until they move to tests/book/.
@@ -18,7 +18,7 @@ import pytest
 import sympy as sp
 
 from conftest import ATOL, RTOL
-from geomech import manifolds
+from geomech_book import manifolds
 from geomech_book.demos import manifolds as manifold_demos
 from geomech_book.demos import manifolds_symbolic
 
