@@ -362,10 +362,16 @@ class ChoiceMixin:
     """Dropdown controls next to the base class's sliders (``choices``), settable through ``set``.
 
     Subclasses define ``CHOICES = {name: (description, ((label, value), ...), default)}`` and
-    call ``_init_choices`` before ``Explorer.__init__``.
+    derive from ``(ChoiceMixin, Explorer)``: the dropdowns are made from ``defaults`` before
+    ``Explorer.__init__`` builds the sliders and draws, and observed after.
     """
 
     CHOICES: dict = {}
+
+    def __init__(self, **defaults):
+        self._init_choices(defaults)
+        super().__init__(**defaults)
+        self._observe_choices()
 
     def _init_choices(self, given: dict):
         self.choices = {}

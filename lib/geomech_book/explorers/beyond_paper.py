@@ -56,9 +56,7 @@ class ConventionsExplorer(ChoiceMixin, Explorer):
             require_instance(snake, KinematicSnake, "snake", where="ConventionsExplorer")
         self.snake = sysplotter.sysplotter_snake() if snake is None else snake
         self._cache = {}
-        self._init_choices(defaults)
         super().__init__(**defaults)
-        self._observe_choices()
 
     def _layout_controls(self, W):
         c = self.controls

@@ -63,9 +63,7 @@ class SnakeGaitExplorer(ChoiceMixin, Explorer):
         self._spacing = 2 * self.LIMIT_DEG / (self.GRID - 1)
         self._arrows = {name: connection_fields.field_arrows(f, self._spacing) for name, f in self._fields.items()}
         self._cache = {}
-        self._init_choices(defaults)
         super().__init__(**defaults)
-        self._observe_choices()
 
     def _layout_controls(self, W):
         c, d = self.controls, self.choices

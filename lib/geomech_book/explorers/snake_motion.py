@@ -48,9 +48,7 @@ class SnakeMotionExplorer(ChoiceMixin, Explorer):
         if self.snake.n_joints != 2 or not self.snake.has_connection:
             raise ValueError("SnakeMotionExplorer: argument 'snake' must have three links and three wheels")
         self._cache = {}
-        self._init_choices(defaults)
         super().__init__(**defaults)
-        self._observe_choices()
 
     def _layout_controls(self, W):
         c = self.controls
