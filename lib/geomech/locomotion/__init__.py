@@ -9,6 +9,8 @@
   ``EllipseGait``, ``FunctionGait``, the paper's ``paper_gait``);
 * :mod:`geomech.locomotion.connection_fields`: connection vector fields, height functions
   and Stokes estimates of the net motion per cycle;
+* :mod:`geomech.locomotion.body_frames`: the connection in another body frame
+  ``g_b beta(alpha)`` (e.g. the links' centroid with their mean heading);
 * :mod:`geomech.locomotion.hatton`: converters to the rear-to-front, ``xi = -A alpha_dot``
   convention of Hatton and Choset.
 """
@@ -25,7 +27,8 @@ from geomech.locomotion.hatton import (
 )
 from geomech.locomotion.snake import KinematicSnake
 from geomech.locomotion.reconstruction import GaitCheck, Trajectory, check_gait, simulate
-from geomech.locomotion import connection_fields, gaits, hatton, reconstruction, snake
+from geomech.locomotion.body_frames import centroid_frame, connection_in_frame
+from geomech.locomotion import body_frames, connection_fields, gaits, hatton, reconstruction, snake
 
 __all__ = [
     "KinematicSnake",
@@ -43,4 +46,6 @@ __all__ = [
     "connection_to_hatton",
     "connection_from_hatton",
     "link_index_to_hatton",
+    "centroid_frame",
+    "connection_in_frame",
 ]
