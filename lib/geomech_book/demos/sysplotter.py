@@ -78,7 +78,7 @@ from geomech._validate import as_array, positive_integer, require_instance
 from geomech.integrators import integrate_body_velocity
 from geomech.locomotion import connection_fields
 from geomech.locomotion.gaits import EllipseGait, Gait
-from geomech.locomotion.hatton import connection_to_hatton, shape_from_hatton
+from geomech.locomotion.hatton import shape_from_hatton
 from geomech.locomotion.snake import KinematicSnake
 
 __all__ = [
@@ -190,8 +190,8 @@ def _snake(snake, where: str) -> KinematicSnake:
 def hatton_connection(alpha_h, snake: KinematicSnake | None = None) -> np.ndarray:
     r"""``sysplotter``'s connection ``A_h(alpha_h)``, with ``xi = -A_h alpha_dot_h``.
 
-    ``A_h(alpha_h) = -A(alpha)[:, ::-1]`` at ``alpha = alpha_h[::-1]``
-    (:func:`geomech.locomotion.hatton.connection_to_hatton`); NaN on the singular set.
+    ``A_h(alpha_h) = -A(alpha)[:, ::-1]`` at ``alpha = alpha_h[::-1]``: the library's
+    ``snake.connection(alpha_h, singular="nan", convention="hatton")``; NaN on the singular set.
 
     Args:
         alpha_h: shapes ``(..., 2)`` in ``sysplotter``'s joint angles.
@@ -202,11 +202,7 @@ def hatton_connection(alpha_h, snake: KinematicSnake | None = None) -> np.ndarra
     """
     where = "hatton_connection"
     snake = _snake(snake, where)
-    A = snake.connection(shape_from_hatton(_shapes_h(alpha_h, where)), singular="nan")
-    finite = np.all(np.isfinite(A), axis=(-2, -1))
-    A_h = np.full_like(A, np.nan)
-    A_h[finite] = connection_to_hatton(A[finite])   # the converter takes finite connections only
-    return A_h
+    return snake.connection(_shapes_h(alpha_h, where), singular="nan", convention="hatton")
 
 
 def hatton_field(alpha_h, component, snake: KinematicSnake | None = None) -> np.ndarray:
