@@ -21,6 +21,8 @@ parts:
       - file: book/snake_gaits
       - file: book/snake_motion
       - file: book/beyond_paper
+      - file: book/coordinate_choice
+      - file: book/longer_snakes
   - caption: Reference
     chapters:
       - file: book/using_geomech

@@ -30,7 +30,7 @@ _LAZY_NAMES = {name: module for module, names in {
     "velocities": ["TgLh", "TgRh", "TeLg", "TgLginv", "TeRg", "TgRginv", "adjoint_from_lifted_actions",
                    "body_velocity", "spatial_velocity", "g_dot_from_body", "g_dot_from_spatial"],
     "locomotion": ["KinematicSnake", "Trajectory", "simulate", "check_gait", "GaitCheck", "Gait",
-                   "FourierGait", "EllipseGait", "FunctionGait", "paper_gait", "shape_to_hatton",
+                   "FourierGait", "EllipseGait", "FunctionGait", "paper_gait", "serpenoid_gait", "shape_to_hatton",
                    "shape_from_hatton", "connection_to_hatton", "connection_from_hatton", "link_index_to_hatton"],
 }.items() for name in names}
 

@@ -23,6 +23,7 @@ from geomech_book.explorers.actions import ActionsExplorer
 from geomech_book.explorers.adjoint import SpatialVelocityExplorer
 from geomech_book.explorers.app import SnakeApp
 from geomech_book.explorers.beyond_paper import ConventionsExplorer
+from geomech_book.explorers.coordinate_choice import FrameChoiceExplorer
 from geomech_book.explorers.base import Explorer, axes_content, redrawn_artists
 from geomech_book.explorers.lifted import LiftedActionsExplorer
 from geomech_book.explorers.snake_connection import SnakeVelocityExplorer
@@ -31,7 +32,8 @@ from geomech_book.explorers.snake_gaits import SnakeGaitExplorer
 from geomech_book.explorers.snake_motion import SnakeMotionExplorer
 
 BLITTED = (ActionsExplorer, SpatialVelocityExplorer, LiftedActionsExplorer, SnakeVelocityExplorer,
-           SnakeFramesExplorer, SnakeGaitExplorer, SnakeApp, SnakeMotionExplorer, ConventionsExplorer)
+           SnakeFramesExplorer, SnakeGaitExplorer, SnakeApp, SnakeMotionExplorer, ConventionsExplorer,
+           FrameChoiceExplorer)
 
 
 def _png_pixels(ex) -> np.ndarray:

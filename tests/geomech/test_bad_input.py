@@ -24,13 +24,14 @@ import pytest
 import geomech
 from geomech import SE2, integrators, se2, velocities
 from geomech_book import manifolds
-from geomech.locomotion import connection_fields
+from geomech.locomotion import body_frames, connection_fields
 
 GOOD = SE2.from_xy_theta(1.0, 2.0, 0.3)
 XI = np.array([0.5, -0.2, 0.7])
 NORTH, SOUTH = manifolds.sphere_atlas()
 TORUS = manifolds.TorusAngleChart()
 SNAKE = geomech.KinematicSnake.paper()
+FLAT_FRAME = body_frames.PolynomialFrame(np.zeros(2), 1.0, np.zeros((3, 2, 2)))  # beta = identity
 
 
 @dataclasses.dataclass(frozen=True)
@@ -133,6 +134,7 @@ TWIST_ENTRIES = [  # arguments of shape (..., 3)
     Entry("SE2.rplus", "tau", lambda v: GOOD.rplus(v)),
     Entry("SE2.lplus", "tau", lambda v: GOOD.lplus(v)),
     Entry("SE2.cumprod", "increments", lambda v: SE2.cumprod(v)),
+    Entry("frame_velocity", "xi", lambda v: body_frames.frame_velocity(v, [0.5, -0.5], [0.1, 0.2], FLAT_FRAME)),
 ]
 PLANE_POINT_ENTRIES = [  # arguments of shape (..., 2): points of the plane, chart coordinates
     Entry("velocity_field", "points", lambda v: velocities.velocity_field(GOOD, XI, v)),
@@ -151,6 +153,8 @@ PLANE_POINT_ENTRIES = [  # arguments of shape (..., 2): points of the plane, cha
     Entry("TangentVector", "x", lambda v: manifolds.TangentVector(NORTH, v, [1.0, 0.0])),
     Entry("TangentVector", "v", lambda v: manifolds.TangentVector(NORTH, [1.0, 0.0], v)),
     Entry("pushforward", "v", lambda v: manifolds.pushforward(np.zeros((3, 2)), v)),
+    Entry("minimum_perturbation_frame", "center", lambda v: body_frames.minimum_perturbation_frame(SNAKE, v, 0.3, 2)),
+    Entry("PolynomialFrame", "alpha", lambda v: FLAT_FRAME(v)),
 ]
 SPACE_POINT_ENTRIES = [  # arguments of shape (..., 3): points of a surface in R^3
     Entry("StereographicChart.coordinates", "p", lambda v: NORTH.coordinates(v)),
@@ -239,6 +243,8 @@ SIZE_ENTRIES = [
     Entry("torus_normal", "minor", lambda v: manifolds.torus_normal([0.0, 0.0], minor=v)),
     Entry("torus_angles", "major", lambda v: manifolds.torus_angles([3.0, 0.0, 0.0], major=v, minor=0.5)),
     Entry("TorusAngleChart", "minor", lambda v: manifolds.TorusAngleChart((0.0, 0.0), minor=v)),
+    Entry("minimum_perturbation_frame", "half_width", lambda v: body_frames.minimum_perturbation_frame(SNAKE, [0.8, -0.8], v, 2)),
+    Entry("serpenoid_gait", "period", lambda v: geomech.serpenoid_gait(2, 0.5, 1.0, period=v)),
 ]
 BAD_SIZES = {"zero": 0.0, "negative": -2.0, "nan": np.nan, "inf": np.inf, "string": "2", "complex": 2j,
              "none": None, "bool": True}
@@ -275,6 +281,8 @@ COUNT_ENTRIES = [  # (entry, the smallest count it accepts)
     (Entry("integrate_body_velocity", "steps", lambda v: integrators.integrate_body_velocity(lambda t: XI, 0.0, 1.0, v)), 1),
     (Entry("SE2.identity", "batch_shape", lambda v: SE2.identity(v)), 0),
     (Entry("SE2.sample_uniform", "batch_shape", lambda v: SE2.sample_uniform(np.random.default_rng(0), (2, v))), 0),
+    (Entry("minimum_perturbation_frame", "degree", lambda v: body_frames.minimum_perturbation_frame(SNAKE, [0.8, -0.8], 0.6, v)), 1),
+    (Entry("serpenoid_gait", "n_joints", lambda v: geomech.serpenoid_gait(v, 0.5, 1.0)), 1),
 ]
 WRONG_TYPE_COUNTS = {"float": 2.5, "integral_float": 2.0, "string": "3", "none": None, "bool": True, "nan": np.nan}
 
@@ -400,6 +408,8 @@ def test_a_callback_returning_complex_or_non_finite_values_is_an_error_naming_it
 NOT_CALLABLE_ENTRIES = [
     Entry("FunctionGait", "alpha", lambda v: geomech.FunctionGait(v, lambda t: t, 2)),
     Entry("enclosed_integral", "f", lambda v: connection_fields.enclosed_integral(SNAKE, geomech.paper_gait(), v)),
+    Entry("frame_velocity", "beta", lambda v: body_frames.frame_velocity(XI, [0.5, -0.5], [0.1, 0.2], v)),
+    Entry("connection_in_frame", "beta", lambda v: body_frames.connection_in_frame(SNAKE, [0.5, -0.5], v)),
 ]
 
 
@@ -420,6 +430,7 @@ REAL_ENTRIES = [  # entry.call(v) with v = (a, b, c): three real numbers in one 
     Entry("body_velocity", "g_dot", lambda v: velocities.body_velocity(GOOD, v)),
     Entry("torus_point", "q", lambda v: manifolds.torus_point(v[:2])),
     Entry("transition_map", "x", lambda v: manifolds.transition_map(NORTH, SOUTH, v[:2])),
+    Entry("serpenoid_gait", "offset", lambda v: geomech.serpenoid_gait(3, 0.5, 1.0, offset=v).coefficients),
 ]
 REAL_FORMS = {
     "fractions": [Fraction(1, 2), Fraction(-1, 4), Fraction(3, 4)],

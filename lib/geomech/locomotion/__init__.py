@@ -6,18 +6,19 @@
   ``Trajectory`` it returns, with the singular crossings resolved, and ``check_gait``, which
   reports them (and the gait's consistency) before a simulation;
 * :mod:`geomech.locomotion.gaits`: closed loops in shape space (``FourierGait``,
-  ``EllipseGait``, ``FunctionGait``, the paper's ``paper_gait``);
+  ``EllipseGait``, ``FunctionGait``, the paper's ``paper_gait``, Hirose's ``serpenoid_gait``);
 * :mod:`geomech.locomotion.connection_fields`: connection vector fields, height functions
   and Stokes estimates of the net motion per cycle;
 * :mod:`geomech.locomotion.body_frames`: the connection in another body frame
-  ``g_b beta(alpha)`` (e.g. the links' centroid with their mean heading);
+  ``g_b beta(alpha)`` (the links' centroid with their mean heading, or Hatton and Choset's
+  minimum perturbation coordinates);
 * :mod:`geomech.locomotion.hatton`: converters to the rear-to-front, ``xi = -A alpha_dot``
   convention of Hatton and Choset.
 """
 
 from __future__ import annotations
 
-from geomech.locomotion.gaits import EllipseGait, FourierGait, FunctionGait, Gait, paper_gait
+from geomech.locomotion.gaits import EllipseGait, FourierGait, FunctionGait, Gait, paper_gait, serpenoid_gait
 from geomech.locomotion.hatton import (
     connection_from_hatton,
     connection_to_hatton,
@@ -27,7 +28,8 @@ from geomech.locomotion.hatton import (
 )
 from geomech.locomotion.snake import KinematicSnake
 from geomech.locomotion.reconstruction import GaitCheck, Trajectory, check_gait, simulate
-from geomech.locomotion.body_frames import centroid_frame, connection_in_frame
+from geomech.locomotion.body_frames import (PolynomialFrame, centroid_frame, connection_in_frame, frame_velocity,
+                                            minimum_perturbation_frame)
 from geomech.locomotion import body_frames, connection_fields, gaits, hatton, reconstruction, snake
 
 __all__ = [
@@ -41,6 +43,7 @@ __all__ = [
     "EllipseGait",
     "FunctionGait",
     "paper_gait",
+    "serpenoid_gait",
     "shape_to_hatton",
     "shape_from_hatton",
     "connection_to_hatton",
@@ -48,4 +51,7 @@ __all__ = [
     "link_index_to_hatton",
     "centroid_frame",
     "connection_in_frame",
+    "frame_velocity",
+    "PolynomialFrame",
+    "minimum_perturbation_frame",
 ]

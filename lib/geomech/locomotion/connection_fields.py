@@ -34,6 +34,11 @@ the singular set ``D = 0`` (where the height functions are not integrable and St
 does not apply). :func:`stokes_comparison` puts the estimates side by side with the exact
 net displacement of :meth:`~geomech.locomotion.snake.KinematicSnake.simulate`.
 
+The fields, height functions, Lie bracket terms and estimates are those of the body link's
+frame, or, given ``frame=beta``, of the frame ``g_b beta(alpha)``
+(:func:`~geomech.locomotion.body_frames.connection_in_frame`): one code path, the body link
+being ``beta = identity``.
+
 Example:
     >>> import numpy as np
     >>> import geomech
@@ -52,7 +57,9 @@ import math
 
 import numpy as np
 
-from geomech._validate import as_array, is_real_number, positive_integer, positive_number, require_instance
+from geomech._validate import (as_array, is_real_number, positive_integer, positive_number, require_callable,
+                               require_instance)
+from geomech.locomotion.body_frames import connection_in_frame, frame_velocity
 from geomech.locomotion.gaits import Gait
 from geomech.se2 import bracket
 from geomech.locomotion.reconstruction import Trajectory
@@ -148,6 +155,13 @@ def _shapes(alpha, where: str) -> np.ndarray:
     return as_array(alpha, "alpha", (2,), where=where)
 
 
+def _connection(snake, a, frame, where: str) -> np.ndarray:
+    """``A`` (NaN on ``D = 0``) of the body link (``frame`` None) or of the frame ``g_b frame(alpha)``."""
+    if frame is None:
+        return snake.connection(a, singular="nan")
+    return connection_in_frame(snake, a, require_callable(frame, "frame", where=where), singular="nan")
+
+
 # ---------------------------------------------------------------------- fields
 def shape_grid(limit=math.radians(80.0), n: int = 25, center=(0.0, 0.0)) -> np.ndarray:
     r"""A square grid of shapes ``center + [-limit, limit]^2`` with ``n`` points per side.
@@ -183,7 +197,7 @@ def shape_grid(limit=math.radians(80.0), n: int = 25, center=(0.0, 0.0)) -> np.n
     return np.stack([A1, A2], axis=-1)
 
 
-def connection_field(snake: KinematicSnake, alpha, component) -> np.ndarray:
+def connection_field(snake: KinematicSnake, alpha, component, frame=None) -> np.ndarray:
     r"""The connection vector field of one body-velocity component: row ``k`` of ``A(alpha)``.
 
     ``xi_k = connection_field(snake, alpha, k) . alpha_dot`` (paper eq. (119)). Computed for a
@@ -194,6 +208,7 @@ def connection_field(snake: KinematicSnake, alpha, component) -> np.ndarray:
         snake: a three-link :class:`~geomech.locomotion.snake.KinematicSnake`.
         alpha: shapes ``(..., 2)`` in radians.
         component: ``"x"``, ``"y"`` or ``"theta"``.
+        frame: ``beta(alpha) -> SE2``, the body frame relative to the body link (default the link).
 
     Returns:
         ``(..., 2)``: ``(A_k1, A_k2)`` at every shape.
@@ -201,11 +216,10 @@ def connection_field(snake: KinematicSnake, alpha, component) -> np.ndarray:
     where = "connection_field"
     _check_snake(snake, where)
     k = component_index(component)
-    a = _shapes(alpha, where)
-    return snake.connection(a, singular="nan")[..., k, :]
+    return _connection(snake, _shapes(alpha, where), frame, where)[..., k, :]
 
 
-def connection_jacobian(snake: KinematicSnake, alpha, step: float = DEFAULT_STEP) -> np.ndarray:
+def connection_jacobian(snake: KinematicSnake, alpha, step: float = DEFAULT_STEP, frame=None) -> np.ndarray:
     r"""Shape derivatives of the connection, ``dA[..., k, i, j] = d A_ki / d alpha_j``.
 
     Fourth-order central differences of :meth:`~geomech.locomotion.snake.KinematicSnake.connection` with step ``step``
@@ -218,6 +232,7 @@ def connection_jacobian(snake: KinematicSnake, alpha, step: float = DEFAULT_STEP
         snake: a three-link snake.
         alpha: shapes ``(..., 2)``.
         step: the difference step in radians, in ``[1e-5, 0.1]``.
+        frame: the body frame, as in :func:`connection_field`.
 
     Returns:
         ``(..., 3, 2, 2)``.
@@ -230,19 +245,15 @@ def connection_jacobian(snake: KinematicSnake, alpha, step: float = DEFAULT_STEP
     for j in range(2):
         e = np.zeros(2)
         e[j] = h
-        d = (
-            -snake.connection(a + 2 * e, singular="nan")
-            + 8.0 * snake.connection(a + e, singular="nan")
-            - 8.0 * snake.connection(a - e, singular="nan")
-            + snake.connection(a - 2 * e, singular="nan")
-        ) / (12.0 * h)
+        A = [_connection(snake, a + s * e, frame, where) for s in (2, 1, -1, -2)]
+        d = (-A[0] + 8.0 * A[1] - 8.0 * A[2] + A[3]) / (12.0 * h)
         out[..., j] = d
     near = distance_to_singular_set(snake, a) < 4.0 * h
     out[near] = np.nan
     return out
 
 
-def height_functions(snake: KinematicSnake, alpha, step: float = DEFAULT_STEP) -> np.ndarray:
+def height_functions(snake: KinematicSnake, alpha, step: float = DEFAULT_STEP, frame=None) -> np.ndarray:
     r"""The height functions (constraint curvature) of the three rows: the curl of each field.
 
     ::
@@ -258,34 +269,36 @@ def height_functions(snake: KinematicSnake, alpha, step: float = DEFAULT_STEP) -
         snake: a three-link snake.
         alpha: shapes ``(..., 2)``.
         step: finite-difference step (see :func:`connection_jacobian`).
+        frame: the body frame, as in :func:`connection_field`.
 
     Returns:
         ``(..., 3)`` (NaN near the singular set).
     """
     _difference_step(step, "height_functions", smallest=1e-5)  # named in the caller's words
-    dA = connection_jacobian(snake, alpha, step)
+    dA = connection_jacobian(snake, alpha, step, frame)
     return dA[..., :, 1, 0] - dA[..., :, 0, 1]
 
 
-def lie_bracket_term(snake: KinematicSnake, alpha) -> np.ndarray:
+def lie_bracket_term(snake: KinematicSnake, alpha, frame=None) -> np.ndarray:
     r"""The Lie bracket of the columns of ``A``: ``[A_1, A_2]`` (se(2) bracket, ``geomech.bracket``).
 
     It is the part of the net displacement of a small loop that comes from the
     non-commutativity of SE(2): moving along ``A_1``, then ``A_2``, then back along both
     does not return the body. For the paper's snake only its ``y`` entry is non-zero:
     ``[A_1, A_2] = (0, A_theta1 A_x2 - A_theta2 A_x1, 0)`` because the ``y`` row of ``A``
-    vanishes.
+    vanishes (in the body link's frame).
 
     Args:
         snake: a three-link snake.
         alpha: shapes ``(..., 2)``.
+        frame: the body frame, as in :func:`connection_field`.
 
     Returns:
         ``(..., 3)`` (NaN on the singular set).
     """
     where = "lie_bracket_term"
     _check_snake(snake, where)
-    A = snake.connection(_shapes(alpha, where), singular="nan")
+    A = _connection(snake, _shapes(alpha, where), frame, where)
     bad = ~np.all(np.isfinite(A), axis=(-2, -1))
     safe = np.where(bad[..., None, None], 0.0, A)
     out = bracket(safe[..., :, 0], safe[..., :, 1])
@@ -293,7 +306,7 @@ def lie_bracket_term(snake: KinematicSnake, alpha) -> np.ndarray:
     return out
 
 
-def total_lie_bracket(snake: KinematicSnake, alpha, step: float = DEFAULT_STEP) -> np.ndarray:
+def total_lie_bracket(snake: KinematicSnake, alpha, step: float = DEFAULT_STEP, frame=None) -> np.ndarray:
     r"""``DA = dA + [A_1, A_2]``: the height functions plus the Lie bracket term.
 
     For a small counter-clockwise gait around a region ``Omega`` on which ``A`` is smooth,
@@ -305,12 +318,13 @@ def total_lie_bracket(snake: KinematicSnake, alpha, step: float = DEFAULT_STEP) 
         snake: a three-link snake.
         alpha: shapes ``(..., 2)``.
         step: finite-difference step of the height functions.
+        frame: the body frame, as in :func:`connection_field`.
 
     Returns:
         ``(..., 3)``.
     """
     _difference_step(step, "total_lie_bracket", smallest=1e-5)
-    return height_functions(snake, alpha, step) + lie_bracket_term(snake, alpha)
+    return height_functions(snake, alpha, step, frame) + lie_bracket_term(snake, alpha, frame)
 
 
 def field_arrows(field, spacing: float, saturation: float | None = None) -> np.ndarray:
@@ -537,7 +551,7 @@ def distance_to_singular_set(snake: KinematicSnake, alpha, step: float = 1e-6) -
 
 
 # ---------------------------------------------------------------------- along a gait
-def _one_cycle(trajectory, where: str):
+def _one_cycle(trajectory, where: str, frame=None):
     if not isinstance(trajectory, Trajectory):
         raise TypeError(f"{where}: argument 'trajectory' must be a Trajectory (KinematicSnake.simulate)")
     gait = trajectory.gait
@@ -547,7 +561,10 @@ def _one_cycle(trajectory, where: str):
     p = trajectory.periods
     if p is None or p < 1 - 1e-9 or abs(p - round(p)) > 1e-9 or len(trajectory) < m + 1:
         raise ValueError(f"{where}: argument 'trajectory' must cover a whole number of periods (periods=1, 2, ...)")
-    return trajectory.xi[:m], gait.period, m
+    if frame is None:
+        return trajectory.xi[:m], gait.period, m
+    require_callable(frame, "frame", where=where)
+    return frame_velocity(trajectory.xi[:m], trajectory.alpha[:m], trajectory.alpha_dot[:m], frame), gait.period, m
 
 
 def field_alignment(snake: KinematicSnake, gait: Gait, t, component) -> dict:
@@ -602,7 +619,7 @@ def velocity_zeros(trajectory: Trajectory, component) -> np.ndarray:
     return t[i] - v[i] * (t[i + 1] - t[i]) / (v[i + 1] - v[i])
 
 
-def line_integrals(trajectory: Trajectory) -> np.ndarray:
+def line_integrals(trajectory: Trajectory, frame=None) -> np.ndarray:
     r"""``oint_phi A dalpha = int_0^T xi dt`` for each row of ``A``, over the first cycle.
 
     The integrand ``xi(t) = A(alpha(t)) alpha_dot(t)`` is the body velocity the simulation
@@ -614,15 +631,17 @@ def line_integrals(trajectory: Trajectory) -> np.ndarray:
 
     Args:
         trajectory: from :meth:`~geomech.locomotion.snake.KinematicSnake.simulate` with ``periods >= 1`` (whole).
+        frame: the body frame, as in :func:`connection_field` (``xi`` by
+            :func:`~geomech.locomotion.body_frames.frame_velocity`).
 
     Returns:
         ``(3,)``.
     """
-    xi, T, m = _one_cycle(trajectory, "line_integrals")
+    xi, T, m = _one_cycle(trajectory, "line_integrals", frame)
     return xi.mean(axis=0) * T
 
 
-def magnus_second_order(trajectory: Trajectory) -> np.ndarray:
+def magnus_second_order(trajectory: Trajectory, frame=None) -> np.ndarray:
     r"""The first two terms of the Magnus expansion of ``log(g(0)^-1 g(T))`` over one cycle.
 
     For ``g_dot = g hat(xi)`` (paper eq. (39)) the expansion is
@@ -638,11 +657,12 @@ def magnus_second_order(trajectory: Trajectory) -> np.ndarray:
 
     Args:
         trajectory: from :meth:`~geomech.locomotion.snake.KinematicSnake.simulate` with ``periods >= 1`` (whole).
+        frame: the body frame, as in :func:`line_integrals`.
 
     Returns:
         ``(3,)``.
     """
-    xi, T, m = _one_cycle(trajectory, "magnus_second_order")
+    xi, T, m = _one_cycle(trajectory, "magnus_second_order", frame)
     C = np.fft.fft(xi, axis=0) / m  # xi(t) = sum_k C_k exp(i k w t)
     k = np.fft.fftfreq(m, d=1.0 / m)
     if m % 2 == 0:
@@ -719,7 +739,8 @@ class StokesComparison:
       ``line_integral`` when defined);
     * ``total_lie_bracket_integral``: ``iint (dA + [A_1, A_2])`` (second-order estimate);
     * ``magnus2``: :func:`magnus_second_order` (second-order estimate along the gait);
-    * ``net``: the exact net displacement ``(x, y, theta)`` of ``g(0)^-1 g(T)``;
+    * ``net``: the exact net displacement ``(x, y, theta)`` of ``g(0)^-1 g(T)`` (in a frame
+      ``g_b beta``: ``beta(alpha_0)^-1 g_b(0)^-1 g_b(T) beta(alpha_0)``, ``alpha_0`` the start shape);
     * ``net_log``: ``log(g(0)^-1 g(T))``.
     """
 
@@ -736,7 +757,7 @@ class StokesComparison:
 
 
 def stokes_comparison(
-    snake: KinematicSnake, gait: Gait, steps_per_period: int = 512, n_t: int = 256, n_r: int = 32
+    snake: KinematicSnake, gait: Gait, steps_per_period: int = 512, n_t: int = 256, n_r: int = 32, frame=None
 ) -> StokesComparison:
     r"""Line integral, area integrals (Stokes), Magnus expansion and the exact net motion of a gait.
 
@@ -745,6 +766,7 @@ def stokes_comparison(
         gait: a periodic gait.
         steps_per_period: RKMK4 steps of the simulation (and samples of the line integral).
         n_t, n_r: quadrature nodes of the area integrals (:func:`enclosed_integral`).
+        frame: the body frame all of them are computed in, as in :func:`connection_field`.
 
     Returns:
         a :class:`StokesComparison`.
@@ -762,10 +784,13 @@ def stokes_comparison(
     _check_gait(gait, where)
     steps_per_period = positive_integer(steps_per_period, "steps_per_period", minimum=8, where=where)
     tr = snake.simulate(gait, periods=1, steps_per_period=steps_per_period)
-    line = line_integrals(tr)
-    mag = magnus_second_order(tr)
+    line, mag = line_integrals(tr, frame), magnus_second_order(tr, frame)
     d = tr.net_displacement()
     g_net = tr.g[0].inverse() @ tr.g[-1]
+    if frame is not None:  # the same motion seen from the new frame (alpha(T) = alpha(0))
+        b0 = frame(tr.alpha[0])
+        g_net = b0.inverse() @ g_net @ b0
+        d = np.r_[g_net.translation(), d[2]]
     # the enclosed region (the cone's nodes) contains singular shapes iff D changes sign there
     center = gait.alpha(gait.period * np.arange(n_t) / n_t).mean(axis=0)
     pts, _ = _cone_nodes(gait, center, n_t, n_r)
@@ -775,8 +800,8 @@ def stokes_comparison(
         height = np.full(3, np.nan)
         tlb = np.full(3, np.nan)
     else:
-        height = enclosed_integral(lambda a: height_functions(snake, a), gait, center, n_t, n_r)
-        tlb = height + enclosed_integral(lambda a: lie_bracket_term(snake, a), gait, center, n_t, n_r)
+        height = enclosed_integral(lambda a: height_functions(snake, a, frame=frame), gait, center, n_t, n_r)
+        tlb = height + enclosed_integral(lambda a: lie_bracket_term(snake, a, frame), gait, center, n_t, n_r)
     return StokesComparison(
         gait_name=gait.name,
         signed_area=signed_area(gait),

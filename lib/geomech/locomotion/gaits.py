@@ -30,7 +30,7 @@ import re
 
 import numpy as np
 
-from geomech._validate import as_array, is_real_number
+from geomech._validate import as_array, is_real_number, positive_integer, positive_number, real_number
 
 __all__ = [
     "Gait",
@@ -38,6 +38,7 @@ __all__ = [
     "EllipseGait",
     "FunctionGait",
     "paper_gait",
+    "serpenoid_gait",
 ]
 
 
@@ -298,4 +299,48 @@ def paper_gait(phase="25deg", amplitude_deg: float = 40.0) -> FourierGait:
     gait = FourierGait(coeffs, period=2 * np.pi, name=f"paper eq. (121), A = {amplitude_deg:g} deg, phase {phase.strip()}")
     gait.phase = phi
     gait.amplitude = a
+    return gait
+
+
+def serpenoid_gait(n_joints, amplitude, phase_lag, offset=0.0, period=2 * np.pi) -> FourierGait:
+    r"""Hirose's serpenoid, the curvature wave ``a sin(omega t - b s)`` sampled at the joints.
+
+    ::
+
+        alpha_i(t) = offset_i + a sin(omega t - (i - 1) zeta),   i = 1..n_joints,  omega = 2 pi / period
+
+    Joint 1 is the front joint (:mod:`geomech.locomotion.snake`), so with ``zeta > 0`` each joint
+    lags the one in front of it: the wave runs from head to tail. A first-order
+    :class:`FourierGait` (``a sin(x - phi) = -a sin(phi) cos x + a cos(phi) sin x``). A zero
+    ``offset`` gives ``alpha(t + T/2) = -alpha(t)``: it meets ``D = 0`` twice a period
+    (:func:`~geomech.locomotion.reconstruction.check_gait` tells whether there is a pole).
+
+    Args:
+        n_joints: the number of joints ``N - 1`` (a positive integer).
+        amplitude: ``a`` in radians (any real; a negative one shifts the wave by half a period).
+        phase_lag: ``zeta``, the phase between neighbouring joints, radians.
+        offset: a constant added to every joint (a scalar: turning along an arc) or one per
+            joint, shape ``(n_joints,)``, radians.
+        period: ``T`` in seconds (positive).
+
+    Returns:
+        a :class:`FourierGait` with attributes ``amplitude``, ``phase_lag``, ``offset`` ``(n_joints,)``.
+
+    Example:
+        >>> import numpy as np
+        >>> g = serpenoid_gait(3, 0.5, np.pi / 2)
+        >>> np.round(g.alpha(np.pi / 2), 12) + 0.0     # 0.5 sin(pi/2 - (i - 1) pi/2)
+        array([ 0.5,  0. , -0.5])
+    """
+    where = "serpenoid_gait"
+    n = positive_integer(n_joints, "n_joints", where=where)
+    a, zeta = real_number(amplitude, "amplitude", where=where), real_number(phase_lag, "phase_lag", where=where)
+    off = as_array(offset, "offset", where=where)
+    if off.shape not in ((), (n,)):
+        raise ValueError(f"{where}: argument 'offset' must be a scalar or have shape ({n},), got shape {off.shape}")
+    period = positive_number(period, "period", where=where)
+    phi = zeta * np.arange(n)
+    gait = FourierGait(np.stack([np.broadcast_to(off, (n,)), -a * np.sin(phi), a * np.cos(phi)], axis=-1), period,
+                       name=f"serpenoid, {n} joints, a = {a:.4g}, zeta = {zeta:.4g}, period {period:.4g} s")
+    gait.amplitude, gait.phase_lag, gait.offset = a, zeta, np.broadcast_to(off, (n,)).copy()
     return gait
