@@ -22,6 +22,7 @@ parts:
       - file: book/snake_motion
       - file: book/beyond_paper
       - file: book/coordinate_choice
+      - file: book/gait_design
       - file: book/longer_snakes
   - caption: Reference
     chapters:

@@ -31,7 +31,8 @@ _LAZY_NAMES = {name: module for module, names in {
                    "body_velocity", "spatial_velocity", "g_dot_from_body", "g_dot_from_spatial"],
     "locomotion": ["KinematicSnake", "Trajectory", "simulate", "check_gait", "GaitCheck", "Gait",
                    "FourierGait", "EllipseGait", "FunctionGait", "paper_gait", "serpenoid_gait", "shape_to_hatton",
-                   "shape_from_hatton", "connection_to_hatton", "connection_from_hatton", "link_index_to_hatton"],
+                   "shape_from_hatton", "connection_to_hatton", "connection_from_hatton", "link_index_to_hatton",
+                   "design_gait", "GaitDesign", "first_order_objective", "path_length"],
 }.items() for name in names}
 
 __version__ = "0.1.0"

@@ -28,12 +28,13 @@ from geomech_book.explorers.snake_gaits import SnakeGaitExplorer
 from geomech_book.explorers.snake_motion import SnakeMotionExplorer
 from geomech_book.explorers.beyond_paper import ConventionsExplorer
 from geomech_book.explorers.coordinate_choice import FrameChoiceExplorer
+from geomech_book.explorers.gait_design import GaitDesignExplorer
 from geomech_book.explorers.longer_snakes import LongerSnakeExplorer
 
 EXPLORERS = [ActionsExplorer, SpatialVelocityExplorer, ExpSeriesExplorer, SubgroupExplorer,
              LiftedActionsExplorer, ArmTorusExplorer, TorusCurveExplorer, SnakeVelocityExplorer,
              SnakeFramesExplorer, SnakeGaitExplorer, SnakeMotionExplorer, SnakeApp, ConventionsExplorer,
-             FrameChoiceExplorer, LongerSnakeExplorer]
+             FrameChoiceExplorer, GaitDesignExplorer, LongerSnakeExplorer]
 
 #: Values that are not a finite real number, by kind.
 BAD_VALUES = {

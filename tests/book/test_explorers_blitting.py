@@ -24,8 +24,10 @@ from geomech_book.explorers.adjoint import SpatialVelocityExplorer
 from geomech_book.explorers.app import SnakeApp
 from geomech_book.explorers.beyond_paper import ConventionsExplorer
 from geomech_book.explorers.coordinate_choice import FrameChoiceExplorer
+from geomech_book.explorers.gait_design import GaitDesignExplorer
 from geomech_book.explorers.base import Explorer, axes_content, redrawn_artists
 from geomech_book.explorers.lifted import LiftedActionsExplorer
+from geomech_book.explorers.longer_snakes import LongerSnakeExplorer
 from geomech_book.explorers.snake_connection import SnakeVelocityExplorer
 from geomech_book.explorers.snake_frames import SnakeFramesExplorer
 from geomech_book.explorers.snake_gaits import SnakeGaitExplorer
@@ -33,7 +35,7 @@ from geomech_book.explorers.snake_motion import SnakeMotionExplorer
 
 BLITTED = (ActionsExplorer, SpatialVelocityExplorer, LiftedActionsExplorer, SnakeVelocityExplorer,
            SnakeFramesExplorer, SnakeGaitExplorer, SnakeApp, SnakeMotionExplorer, ConventionsExplorer,
-           FrameChoiceExplorer)
+           FrameChoiceExplorer, GaitDesignExplorer, LongerSnakeExplorer)
 
 
 def _png_pixels(ex) -> np.ndarray:

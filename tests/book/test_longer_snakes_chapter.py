@@ -15,6 +15,7 @@ import geomech
 from geomech.locomotion.gaits import serpenoid_gait
 from geomech.locomotion.reconstruction import check_gait
 from geomech_book.drawing import link_segments
+from geomech_book.explorers.base import redrawn_artists
 from geomech_book.explorers.longer_snakes import LongerSnakeExplorer
 from geomech_book.figures import longer_snakes as figures
 
@@ -112,7 +113,7 @@ def test_motion_figure_trajectories_are_the_simulations():
 
 
 def test_speed_figure_values():
-    fig = figures.speed_figure(betas_deg=(30, 60, 150))
+    fig = figures.speed_figure(lags_deg=(30, 60, 150))
     snake5 = figures.make_snake("N5 equal 135")
     net = snake5.simulate(serpenoid_gait(4, figures.AMPLITUDE, math.radians(60)), steps_per_period=256).net_displacement()
     assert fig.data["N5 equal 135"][1] == pytest.approx(math.hypot(net[0], net[1]), abs=1e-12)
@@ -192,4 +193,22 @@ def test_every_control_changes_the_picture(explorer):
         after = ex.render_png()
         assert after != before, name
         before = after
+    ex.set(snake="N5 equal 135", amplitude=30.0, phase_lag=60.0, bend=0.0, turn=0.0, cycles=2.0)
+
+
+def test_explorer_blits_while_the_limits_stay(explorer):
+    ex = explorer
+    ex.set(snake="N5 equal 135", amplitude=30.0, phase_lag=60.0, bend=0.0, turn=0.0, cycles=2.0)
+    key = ex.static_key()
+    ex.set(amplitude=31.0)
+    assert ex.static_key() == key  # a small change keeps the axes: only the curves, snakes and texts are drawn
+    redrawn = redrawn_artists(ex.figure, ex.dynamic_artists())
+    assert ex.path_line in redrawn and ex.d_line in redrawn and ex.text in redrawn
+    assert not {ex.axes, ex.d_axes, ex.axes.xaxis, ex.axes.yaxis, ex.d_axes.yaxis, ex.d_axes.xaxis} & set(redrawn)
+    ex.set(cycles=6.0)  # a longer path: the limits move to hold it
+    assert ex.static_key() != key
+    (x_lo, x_hi), (y_lo, y_hi) = ex.axes.get_xlim(), ex.axes.get_ylim()
+    x, y = ex.path_line.get_data()
+    assert x_lo < x.min() and x.max() < x_hi and y_lo < y.min() and y.max() < y_hi
+    assert x_hi - x_lo == pytest.approx(y_hi - y_lo)  # square, so the equal-aspect box keeps its place
     ex.set(snake="N5 equal 135", amplitude=30.0, phase_lag=60.0, bend=0.0, turn=0.0, cycles=2.0)

@@ -31,6 +31,7 @@ XI = np.array([0.5, -0.2, 0.7])
 NORTH, SOUTH = manifolds.sphere_atlas()
 TORUS = manifolds.TorusAngleChart()
 SNAKE = geomech.KinematicSnake.paper()
+GAIT = geomech.FourierGait([[0.45, 0.2, 0.0], [-0.4, 0.0, -0.18]], 2 * np.pi)
 FLAT_FRAME = body_frames.PolynomialFrame(np.zeros(2), 1.0, np.zeros((3, 2, 2)))  # beta = identity
 
 
@@ -224,6 +225,8 @@ TOLERANCE_ENTRIES = [
     Entry("instantaneous_centre", "atol", lambda v: velocities.instantaneous_centre(GOOD, XI, atol=v)),
     Entry("SE2.isclose", "rtol", lambda v: GOOD.isclose(GOOD, rtol=v)),
     Entry("SE2.isclose", "atol", lambda v: GOOD.isclose(GOOD, atol=v)),
+    Entry("design_gait", "margin", lambda v: geomech.design_gait(SNAKE, margin=v)),
+    Entry("design_gait", "perturbation", lambda v: geomech.design_gait(SNAKE, perturbation=v)),
 ]
 BAD_TOLERANCES = {"nan": np.nan, "inf": np.inf, "negative": -1e-9, "string": "1e-9", "complex": 1e-9j,
                   "none": None, "bool": True, "array": np.array([1e-9, 1e-9])}
@@ -245,6 +248,7 @@ SIZE_ENTRIES = [
     Entry("TorusAngleChart", "minor", lambda v: manifolds.TorusAngleChart((0.0, 0.0), minor=v)),
     Entry("minimum_perturbation_frame", "half_width", lambda v: body_frames.minimum_perturbation_frame(SNAKE, [0.8, -0.8], v, 2)),
     Entry("serpenoid_gait", "period", lambda v: geomech.serpenoid_gait(2, 0.5, 1.0, period=v)),
+    Entry("design_gait", "limit", lambda v: geomech.design_gait(SNAKE, limit=v)),
 ]
 BAD_SIZES = {"zero": 0.0, "negative": -2.0, "nan": np.nan, "inf": np.inf, "string": "2", "complex": 2j,
              "none": None, "bool": True}
@@ -283,6 +287,14 @@ COUNT_ENTRIES = [  # (entry, the smallest count it accepts)
     (Entry("SE2.sample_uniform", "batch_shape", lambda v: SE2.sample_uniform(np.random.default_rng(0), (2, v))), 0),
     (Entry("minimum_perturbation_frame", "degree", lambda v: body_frames.minimum_perturbation_frame(SNAKE, [0.8, -0.8], 0.6, v)), 1),
     (Entry("serpenoid_gait", "n_joints", lambda v: geomech.serpenoid_gait(v, 0.5, 1.0)), 1),
+    (Entry("design_gait", "order", lambda v: geomech.design_gait(SNAKE, order=v)), 1),
+    (Entry("design_gait", "starts", lambda v: geomech.design_gait(SNAKE, starts=v)), 1),
+    (Entry("design_gait", "samples", lambda v: geomech.design_gait(SNAKE, samples=v)), 8),
+    (Entry("design_gait", "steps_per_period", lambda v: geomech.design_gait(SNAKE, steps_per_period=v)), 8),
+    (Entry("design_gait", "iterations", lambda v: geomech.design_gait(SNAKE, iterations=v)), 0),
+    (Entry("design_gait", "refine", lambda v: geomech.design_gait(SNAKE, refine=v)), 0),
+    (Entry("first_order_objective", "samples", lambda v: geomech.first_order_objective(SNAKE, GAIT, samples=v)), 8),
+    (Entry("path_length", "samples", lambda v: geomech.path_length(GAIT, samples=v)), 3),
 ]
 WRONG_TYPE_COUNTS = {"float": 2.5, "integral_float": 2.0, "string": "3", "none": None, "bool": True, "nan": np.nan}
 

@@ -38,17 +38,17 @@ def test_serpenoid_formula_and_attributes():
                                serpenoid_gait(3, 0.5, 0.7).alpha(t), atol=1e-15)
 
 
-@pytest.mark.parametrize("n, a, beta, offset", [(2, 0.7, 2.7, 0.0), (3, 0.5, 1.0, 0.3), (4, -0.4, -0.9, [0.2, 0.1, 0.0, -0.5])])
-def test_serpenoid_is_closed_and_its_rate_is_the_derivative(n, a, beta, offset, rng):
-    g = serpenoid_gait(n, a, beta, offset=offset, period=2.5)
+@pytest.mark.parametrize("n, a, zeta, offset", [(2, 0.7, 2.7, 0.0), (3, 0.5, 1.0, 0.3), (4, -0.4, -0.9, [0.2, 0.1, 0.0, -0.5])])
+def test_serpenoid_is_closed_and_its_rate_is_the_derivative(n, a, zeta, offset, rng):
+    g = serpenoid_gait(n, a, zeta, offset=offset, period=2.5)
     t = rng.uniform(-4.0, 4.0, size=(3, 5))
     h = 1e-5
     np.testing.assert_allclose(g.alpha_dot(t), (g.alpha(t + h) - g.alpha(t - h)) / (2 * h), atol=1e-9)
     np.testing.assert_allclose(g.alpha(t + g.period), g.alpha(t), atol=1e-13)
-    # the phase lag: each joint repeats the one in front of it beta / omega later
+    # the phase lag: each joint repeats the one in front of it zeta / omega later
     w = 2 * np.pi / g.period
     centred = g.alpha(t) - g.offset
-    np.testing.assert_allclose(centred[..., 1:], (g.alpha(t - beta / w) - g.offset)[..., :-1], atol=1e-13)
+    np.testing.assert_allclose(centred[..., 1:], (g.alpha(t - zeta / w) - g.offset)[..., :-1], atol=1e-13)
     if np.all(g.offset == 0):  # zero mean: alpha(t + T/2) = -alpha(t)
         np.testing.assert_allclose(g.alpha(t + g.period / 2), -g.alpha(t), atol=1e-13)
 
@@ -118,8 +118,8 @@ def test_a_symmetric_wheeled_span_meets_d_zero_only_removably(name):
     snake = SYMMETRIC_SPANS[name]
     first, last = snake.wheels[0], snake.wheels[-1]
     span = slice(first - 1, last - 1)  # the joints between the first and the last wheeled link
-    for a, beta, turn in SERPENOIDS:
-        gait = serpenoid_gait(snake.n_joints, a, beta, offset=turn)
+    for a, zeta, turn in SERPENOIDS:
+        gait = serpenoid_gait(snake.n_joints, a, zeta, offset=turn)
         report = check_gait(snake, gait, samples=256)
         assert report.ok and report.removable.all() and len(report.crossings) >= 2
         assert np.all(np.isfinite(report.limits))
@@ -131,13 +131,13 @@ def test_a_symmetric_wheeled_span_meets_d_zero_only_removably(name):
 @pytest.mark.parametrize("name", ASYMMETRIC_SPANS)
 def test_an_asymmetric_wheeled_span_meets_poles(name):
     snake = ASYMMETRIC_SPANS[name]
-    for a, beta, turn in SERPENOIDS[:3]:
-        report = check_gait(snake, serpenoid_gait(snake.n_joints, a, beta, offset=turn), samples=256)
+    for a, zeta, turn in SERPENOIDS[:3]:
+        report = check_gait(snake, serpenoid_gait(snake.n_joints, a, zeta, offset=turn), samples=256)
         assert len(report.crossings) >= 2 and not report.removable.any() and not report.ok
 
 
 def test_an_isolated_exception_wheels_124_at_120_degrees():
-    """beta = 120 degrees makes wheels 1, 2, 4 of four equal links parallel exactly when D = 0: removable."""
+    """zeta = 120 degrees makes wheels 1, 2, 4 of four equal links parallel exactly when D = 0: removable."""
     snake = EQUAL4[(1, 2, 4)]
     gait = serpenoid_gait(3, 0.5, 2 * np.pi / 3)
     report = check_gait(snake, gait)
@@ -163,7 +163,7 @@ def test_extra_links_outside_a_consecutive_span_are_dragged_along():
     ref = geomech.KinematicSnake.paper().simulate(gait3, steps_per_period=256)
     tr = EQUAL4[(1, 2, 3)].simulate(serpenoid_gait(3, 0.5, 1.0), steps_per_period=256)  # span = links 1-3, body link 2
     np.testing.assert_allclose(tr.g.xy_theta(), ref.g.xy_theta(), atol=1e-12)
-    # wheels 2-4 of five links, body link 3: the sub-gait (alpha_2, alpha_3) is the serpenoid delayed by beta
+    # wheels 2-4 of five links, body link 3: the sub-gait (alpha_2, alpha_3) is the serpenoid delayed by zeta
     tr = EQUAL5[(2, 3, 4)].simulate(serpenoid_gait(4, 0.5, 1.0), steps_per_period=256)
     np.testing.assert_allclose(np.hypot(*tr.net_displacement()[:2]), np.hypot(*ref.net_displacement()[:2]), atol=1e-9)
 

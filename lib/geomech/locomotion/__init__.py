@@ -12,6 +12,8 @@
 * :mod:`geomech.locomotion.body_frames`: the connection in another body frame
   ``g_b beta(alpha)`` (the links' centroid with their mean heading, or Hatton and Choset's
   minimum perturbation coordinates);
+* :mod:`geomech.locomotion.gait_design`: the Fourier gait that moves the snake farthest (or
+  most efficiently) per cycle within joint limits and a margin from the singular set (scipy);
 * :mod:`geomech.locomotion.hatton`: converters to the rear-to-front, ``xi = -A alpha_dot``
   convention of Hatton and Choset.
 """
@@ -30,7 +32,8 @@ from geomech.locomotion.snake import KinematicSnake
 from geomech.locomotion.reconstruction import GaitCheck, Trajectory, check_gait, simulate
 from geomech.locomotion.body_frames import (PolynomialFrame, centroid_frame, connection_in_frame, frame_velocity,
                                             minimum_perturbation_frame)
-from geomech.locomotion import body_frames, connection_fields, gaits, hatton, reconstruction, snake
+from geomech.locomotion.gait_design import OBJECTIVES, GaitDesign, design_gait, first_order_objective, path_length
+from geomech.locomotion import body_frames, gait_design, connection_fields, gaits, hatton, reconstruction, snake
 
 __all__ = [
     "KinematicSnake",
@@ -54,4 +57,9 @@ __all__ = [
     "frame_velocity",
     "PolynomialFrame",
     "minimum_perturbation_frame",
+    "design_gait",
+    "GaitDesign",
+    "first_order_objective",
+    "path_length",
+    "OBJECTIVES",
 ]

@@ -10,7 +10,7 @@ from geomech.locomotion.gaits import serpenoid_gait
 from geomech.locomotion.reconstruction import check_gait
 from geomech_book.drawing import SnakeArtist
 from geomech_book.explorers.base import ChoiceMixin, Explorer, fixed_width, wrap_lines
-from geomech_book.figures.longer_snakes import SNAKES, _fit_limits, make_snake
+from geomech_book.figures.longer_snakes import SNAKES, make_snake
 from geomech_book.plotting import OKABE_ITO
 
 __all__ = ["LongerSnakeExplorer"]
@@ -19,11 +19,52 @@ __all__ = ["LongerSnakeExplorer"]
 _BEND = {2: (1.0, -1.0), 3: (1.0, 1.0, -1.0), 4: (1.0, 1.0, -1.0, -1.0)}
 
 
+#: Round values (times a power of ten) for the panels' limits: a ratio of at most 1.5 between neighbours.
+_LADDER = (1.0, 1.5, 2.0, 3.0, 4.0, 5.0, 6.0, 8.0)
+
+
+def _round_up(value: float) -> float:
+    """The least value of ``_LADDER`` times a power of ten that is at least ``value`` (> 0)."""
+    exponent = math.floor(math.log10(value))
+    candidates = (m * 10.0 ** e for e in (exponent, exponent + 1) for m in _LADDER)
+    return next(c for c in candidates if c >= value * (1 - 1e-12))
+
+
+def _snapped_range(lo: float, hi: float, ticks: int = 4) -> tuple:
+    """``[lo, hi]`` widened to multiples of a round step, about ``ticks`` steps wide."""
+    step = _round_up(max(hi - lo, 1e-9) / ticks)
+    return math.floor(lo / step) * step, math.ceil(hi / step) * step
+
+
+def _snapped_view(points, pad: float) -> tuple:
+    """A square view ``(x_lo, x_hi, y_lo, y_hi)`` holding ``points`` ``(n, 2)`` with margin ``pad``.
+
+    Its half-width is a round value and its centre a multiple of a quarter of it, so the view
+    stays while the points move a little (they span at least about 0.875 / 1.5 of its width).
+    """
+    lo, hi = points.min(axis=0) - pad, points.max(axis=0) + pad
+    half = _round_up(0.5 * float(max(hi - lo)))
+    while True:
+        step = 0.25 * half
+        centre = np.round(0.5 * (lo + hi) / step) * step
+        if np.all(centre - half <= lo) and np.all(centre + half >= hi):
+            return (float(centre[0] - half), float(centre[0] + half), float(centre[1] - half), float(centre[1] + half))
+        half = _round_up(half * 1.000001)
+
+
+def _kept(current, lo, hi, min_fill: float) -> bool:
+    """Whether limits ``current`` (flat, ``lo, hi`` per axis) hold the box ``[lo, hi]``, filling ``min_fill`` of them."""
+    if current is None:
+        return False
+    c_lo, c_hi = np.asarray(current[0::2]), np.asarray(current[1::2])
+    return bool(np.all(c_lo <= lo) and np.all(c_hi >= hi) and max(hi - lo) >= min_fill * max(c_hi - c_lo))
+
+
 class LongerSnakeExplorer(ChoiceMixin, Explorer):
     r"""A serpenoid on a three-, four- or five-link snake: can it follow it, and how far does it go?
 
     Dropdown: the snake (:data:`geomech_book.figures.longer_snakes.SNAKES`). Sliders: the
-    serpenoid's amplitude ``a`` and phase lag ``beta`` (degrees), a bend (the offset
+    serpenoid's amplitude ``a`` and phase lag ``zeta`` (degrees), a bend (the offset
     ``bend * (1, 1, -1, -1)`` on the joints, degrees), a turn (the same offset on every joint,
     degrees) and the number of cycles. Left: the path of the body frame and the snake at the
     start (grey) and at the end; right: ``D`` along one period of the gait, its zeros marked
@@ -31,6 +72,10 @@ class LongerSnakeExplorer(ChoiceMixin, Explorer):
     why the snake cannot follow the gait (:func:`~geomech.locomotion.reconstruction.check_gait`).
 
     Motions are simulated with ``STEPS_PER_PERIOD = 128`` RKMK4 steps per cycle and cached.
+    A control change redraws only the curves, the snakes and the texts over the kept axes
+    (blitting, :meth:`dynamic_artists`): the limits of both panels stay while what they show
+    fits in them and fills a good part of them (else they move to new round values), and the
+    whole figure is drawn again only when they move (:meth:`static_key`).
 
     ``model()`` returns ``snake``, ``gait``, ``report`` (the ``GaitCheck``), ``trajectory`` (or
     None), ``net`` (``(3,)`` or None), ``cycles`` and ``error`` (a message, or None).
@@ -38,7 +83,7 @@ class LongerSnakeExplorer(ChoiceMixin, Explorer):
 
     PARAMETERS = {
         "amplitude": ("amplitude a (deg)", 5.0, 45.0, 1.0, 30.0),
-        "phase_lag": ("phase lag β (deg)", -170.0, 170.0, 5.0, 60.0),
+        "phase_lag": ("phase lag ζ (deg)", -170.0, 170.0, 5.0, 60.0),
         "bend": ("bend (deg)", 0.0, 80.0, 5.0, 0.0),
         "turn": ("turn (deg)", -10.0, 10.0, 1.0, 0.0),
         "cycles": ("cycles", 1.0, 6.0, 1.0, 2.0),
@@ -46,10 +91,14 @@ class LongerSnakeExplorer(ChoiceMixin, Explorer):
     CHOICES = {"snake": ("snake", tuple((name, name) for name in SNAKES), "N5 equal 135")}
     STEPS_PER_PERIOD = 128
     D_SAMPLES = 256
+    #: The limits of a panel stay while what it shows fits in them and spans this fraction of them.
+    MIN_FILL = 0.4
 
     def __init__(self, **defaults):
         self._snakes = {name: make_snake(name) for name in SNAKES}
         self._cache = {}
+        # the panels' limits: the path's (x_lo, x_hi, y_lo, y_hi), set by the first motion, and D's
+        self._path_view = self._d_range = None
         super().__init__(**defaults)
 
     def _layout_controls(self, W):
@@ -121,6 +170,19 @@ class LongerSnakeExplorer(ChoiceMixin, Explorer):
         self.axes = ax
         return fig
 
+    def dynamic_artists(self) -> list:
+        """The path, the snakes, the curve of ``D`` and its zeros, the title and the text: blitted.
+
+        The axes (ticks, grid, labels), the line ``D = 0`` and the legend stay, as long as the
+        limits do (:meth:`static_key`).
+        """
+        snakes = [a for arts in (self.start_snakes, self.end_snakes) for art in arts.values() for a in art.artists()]
+        return [self.path_line, *snakes, self.title, self.d_line, self.removable_marks, self.pole_marks, self.text]
+
+    def static_key(self):
+        """Both panels' limits: the kept background (ticks, grid) is drawn anew when they move."""
+        return tuple(lim for a in (self.axes, self.d_axes) for lim in (a.get_xlim(), a.get_ylim()))
+
     def _redraw(self):
         m = self.model()
         snake, gait, report, tr = m["snake"], m["gait"], m["report"], m["trajectory"]
@@ -135,9 +197,12 @@ class LongerSnakeExplorer(ChoiceMixin, Explorer):
         self.pole_marks.set_data(report.crossings[~report.removable], 0 * report.crossings[~report.removable])
         self.d_axes.set_xlim(0.0, gait.period)
         pad = 0.1 * float(np.abs(d).max()) + 1e-3
-        self.d_axes.set_ylim(float(d.min()) - pad, float(d.max()) + pad)
+        lo, hi = np.array([d.min() - pad]), np.array([d.max() + pad])
+        if not _kept(self._d_range, lo, hi, self.MIN_FILL):
+            self._d_range = _snapped_range(float(lo[0]), float(hi[0]))
+            self.d_axes.set_ylim(*self._d_range)
         v = self.values
-        self.title.set_text(f"{name}: a = {v['amplitude']:g}°, β = {v['phase_lag']:g}°, bend {v['bend']:g}°, "
+        self.title.set_text(f"{name}: a = {v['amplitude']:g}°, ζ = {v['phase_lag']:g}°, bend {v['bend']:g}°, "
                             f"turn {v['turn']:g}°, {m['cycles']} cycle(s)")
         if tr is None:
             self.path_line.set_data([], [])
@@ -155,5 +220,8 @@ class LongerSnakeExplorer(ChoiceMixin, Explorer):
             + f"distance per cycle / length = {fixed_width(math.hypot(net[0], net[1]) / snake.link_lengths.sum())}")
         ends = [np.column_stack([tr.x, tr.y])] + [np.asarray(ln.get_xydata()) for art in
                                                    (self.start_snakes[name], self.end_snakes[name]) for ln in art.links]
-        pts = np.concatenate(ends)
-        _fit_limits(self.axes, pts)
+        pts, pad = np.concatenate(ends), 0.4
+        if not _kept(self._path_view, pts.min(axis=0) - pad, pts.max(axis=0) + pad, self.MIN_FILL):
+            self._path_view = _snapped_view(pts, pad)
+            self.axes.set_xlim(*self._path_view[:2])
+            self.axes.set_ylim(*self._path_view[2:])

@@ -362,7 +362,7 @@ def motion_figure(cases=(("N5 equal 135", "zero-mean", 2), ("N5 equal 135", "tur
     return fig
 
 
-def speed_figure(names=("N3 equal 123", "N5 equal 135", "N5 palindromic 135"), betas_deg=tuple(range(20, 171, 10)),
+def speed_figure(names=("N3 equal 123", "N5 equal 135", "N5 palindromic 135"), lags_deg=tuple(range(20, 171, 10)),
                  amplitude: float = AMPLITUDE, steps_per_period: int = 256):
     r"""Distance travelled per cycle ``|(x, y)|`` of ``g(T)`` versus the phase lag, per unit of total length.
 
@@ -372,22 +372,22 @@ def speed_figure(names=("N3 equal 123", "N5 equal 135", "N5 palindromic 135"), b
     three-link snake.
 
     Returns:
-        the Figure; ``fig.data[name]`` the distances ``(len(betas_deg),)`` (not divided by the length),
-        ``fig.data["betas_deg"]``.
+        the Figure; ``fig.data[name]`` the distances ``(len(lags_deg),)`` (not divided by the length),
+        ``fig.data["lags_deg"]``.
     """
     plt = pyplot()
     fig, ax = plt.subplots(figsize=(6.5, 3.8))
-    data = {"betas_deg": np.array(betas_deg, dtype=float)}
+    data = {"lags_deg": np.array(lags_deg, dtype=float)}
     for k, name in enumerate(names):
         snake = make_snake(name)
         d = []
-        for b in betas_deg:
-            net = snake.simulate(zero_mean_gait(snake, amplitude, math.radians(b)),
+        for lag in lags_deg:
+            net = snake.simulate(zero_mean_gait(snake, amplitude, math.radians(lag)),
                                  steps_per_period=steps_per_period).net_displacement()
             d.append(math.hypot(net[0], net[1]))
         data[name] = np.array(d)
-        ax.plot(betas_deg, data[name] / snake.link_lengths.sum(), "o-", color=_COLORS[k], ms=3.5, lw=1.5, label=name)
-    ax.set_xlabel(r"phase lag $\beta$ (deg)")
+        ax.plot(lags_deg, data[name] / snake.link_lengths.sum(), "o-", color=_COLORS[k], ms=3.5, lw=1.5, label=name)
+    ax.set_xlabel(r"phase lag $\zeta$ (deg)")
     ax.set_ylabel("distance per cycle / total length")
     ax.set_yscale("log")
     ax.grid(True, which="both", lw=0.4, alpha=0.5)

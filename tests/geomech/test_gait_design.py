@@ -1,0 +1,176 @@
+"""Gait design: the gradient of the first-order objective, and the optimizer's promises.
+
+The optimum is at least as good as every start, meets its constraints at a dense resampling,
+its objective is confirmed by an independent, finer simulation, and it is reproducible from
+a seed. The runs are small (order 1, coarse samples, few iterations) to keep the tests fast.
+"""
+
+from __future__ import annotations
+
+import math
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import geomech
+from geomech.locomotion import connection_fields
+from geomech.locomotion.gait_design import OBJECTIVES, design_gait, first_order_objective, path_length
+
+SNAKE = geomech.KinematicSnake.paper()
+LIMIT, MARGIN = math.radians(40.0), math.radians(5.0)
+SMALL = dict(order=1, samples=64, iterations=15, refine=3, starts=2, seed=1)
+# an order-2 gait below the diagonal, clockwise, far from the singular set
+GAIT = geomech.FourierGait([[0.45, 0.2, 0.03, 0.02, -0.01], [-0.4, 0.02, -0.18, 0.01, 0.03]], 2 * np.pi)
+
+
+@pytest.fixture(scope="module")
+def designs():
+    return {objective: design_gait(SNAKE, objective, **SMALL) for objective in OBJECTIVES}
+
+
+@pytest.mark.parametrize("objective", OBJECTIVES)
+def test_gradient_matches_finite_differences(objective):
+    value, grad = first_order_objective(SNAKE, GAIT, objective)
+    h, c = 1e-5, np.asarray(GAIT.coefficients)
+    numeric = np.zeros_like(c)
+    for idx in np.ndindex(c.shape):
+        e = np.zeros_like(c)
+        e[idx] = h
+        plus = first_order_objective(SNAKE, geomech.FourierGait(c + e, GAIT.period), objective)[0]
+        minus = first_order_objective(SNAKE, geomech.FourierGait(c - e, GAIT.period), objective)[0]
+        numeric[idx] = (plus - minus) / (2 * h)
+    np.testing.assert_allclose(grad, numeric, rtol=1e-6, atol=1e-8 * np.abs(numeric).max())
+
+
+def test_first_order_objective_is_the_stokes_estimate():
+    comparison = connection_fields.stokes_comparison(SNAKE, GAIT)
+    value, _ = first_order_objective(SNAKE, GAIT, "displacement", "x")
+    assert value == pytest.approx(comparison.line_integral[0], rel=1e-10)
+    assert value == pytest.approx(comparison.height_integral[0], rel=1e-8)
+    rotation, _ = first_order_objective(SNAKE, GAIT, "displacement", "theta")  # exact for the rotation
+    assert rotation == pytest.approx(SNAKE.simulate(GAIT).net_displacement()[2], abs=1e-10)
+    efficiency, _ = first_order_objective(SNAKE, GAIT, "efficiency")
+    assert efficiency == pytest.approx(value / path_length(GAIT), rel=1e-10)
+
+
+def test_path_length_of_a_circle():
+    assert path_length(geomech.EllipseGait([0.2, -0.3], [0.25, 0.25])) == pytest.approx(2 * np.pi * 0.25, rel=1e-12)
+
+
+@pytest.mark.parametrize("objective", OBJECTIVES)
+def test_optimum_is_at_least_as_good_as_every_start_and_every_feasible_iterate(designs, objective):
+    d = designs[objective]
+    assert d.start_values.shape == (SMALL["starts"],)
+    assert d.value >= d.start_values.max()
+    assert d.value == np.nanmax(d.history[d.feasible])
+    assert d.value > 5 * d.start_values.max()  # the optimizer does move (from a small circle)
+    assert d.history.shape == d.estimates.shape == d.feasible.shape and 0 < d.refined_from < len(d.history)
+    assert isinstance(d.message, str) and "first-order stage" in d.message
+
+
+def test_the_start_is_the_initial_gait_without_perturbation():
+    initial = geomech.FourierGait([[0.35, 0.15, 0.0], [-0.35, 0.0, -0.15]], 2 * np.pi)
+    d = design_gait(SNAKE, initial=initial, order=1, samples=32, iterations=3, refine=0, perturbation=0)
+    start = SNAKE.simulate(initial, steps_per_period=64).net_displacement()[0]
+    assert d.start_values[0] == pytest.approx(start, rel=1e-12) and d.value >= start
+    assert d.success is not None and "simulated stage" not in d.message
+
+
+@pytest.mark.parametrize("objective", OBJECTIVES)
+def test_constraints_are_met_at_a_dense_resampling(designs, objective):
+    d = designs[objective]
+    t = np.linspace(0.0, d.gait.period, 4096)
+    alpha = d.gait.alpha(t)
+    assert np.abs(alpha).max() <= LIMIT and d.limit_margin >= 0  # exactly, by Riesz's lemma
+    distance = connection_fields.distance_to_singular_set(SNAKE, alpha)
+    assert distance.min() >= 0.99 * MARGIN and d.singular_margin >= -0.01 * MARGIN  # between samples: within 1 %
+    assert np.all(SNAKE.constraint_determinant(alpha) > 0)  # one side: it never crosses D = 0
+    assert check_crossings(d.gait) == 0
+
+
+def check_crossings(gait) -> int:
+    return len(geomech.check_gait(SNAKE, gait).crossings)
+
+
+@pytest.mark.parametrize("objective", OBJECTIVES)
+def test_objective_is_confirmed_by_an_independent_finer_simulation(designs, objective):
+    d = designs[objective]
+    net = SNAKE.simulate(d.gait, steps_per_period=512).net_displacement()
+    np.testing.assert_allclose(d.net, net, atol=1e-5 * np.abs(net).max())
+    expected = net[0] / path_length(d.gait, 4096) if objective == "efficiency" else net[0]
+    assert d.value == pytest.approx(expected, rel=1e-5)
+
+
+def test_each_optimum_beats_the_other_at_its_own_objective(designs):
+    disp, eff = designs["displacement"], designs["efficiency"]
+    assert disp.net[0] > eff.net[0]
+    assert eff.value > disp.net[0] / path_length(disp.gait)
+
+
+def test_reproducible_from_a_seed():
+    kw = dict(order=1, samples=32, iterations=6, refine=2, starts=2, perturbation=0.05)
+    a, b = design_gait(SNAKE, seed=7, **kw), design_gait(SNAKE, seed=7, **kw)
+    np.testing.assert_array_equal(a.gait.coefficients, b.gait.coefficients)
+    np.testing.assert_array_equal(a.history, b.history)
+    np.testing.assert_array_equal(a.start_values, b.start_values)
+    c = design_gait(SNAKE, seed=8, **kw)
+    assert not np.array_equal(a.start_values, c.start_values)
+
+
+def test_a_higher_order_does_at_least_as_well_as_its_lower_order_start():
+    low = design_gait(SNAKE, order=1, samples=32, iterations=10, refine=0, perturbation=0)
+    high = design_gait(SNAKE, order=2, initial=low.gait, samples=32, iterations=10, refine=0, perturbation=0)
+    assert high.gait.n_harmonics == 2 and high.value >= low.value - 1e-6  # the start re-simulated at 32 samples
+
+
+def test_importing_the_module_does_not_import_scipy():
+    code = "import sys, geomech.locomotion.gait_design; print('scipy' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "False"
+
+
+def test_without_scipy_the_error_says_what_to_install(monkeypatch):
+    monkeypatch.setitem(sys.modules, "scipy.optimize", None)
+    with pytest.raises(ImportError, match="pip install scipy"):
+        design_gait(SNAKE)
+
+
+ELLIPSE = geomech.EllipseGait([0.3, -0.3], [0.1, 0.1])
+BAD = [
+    (lambda: design_gait("snake"), TypeError, "design_gait: argument 'snake'"),
+    (lambda: design_gait(SNAKE, "speed"), ValueError, "design_gait: argument 'objective' must be one of"),
+    (lambda: design_gait(SNAKE, order=0), ValueError, "design_gait: argument 'order' must be an integer >= 1"),
+    (lambda: design_gait(SNAKE, order=1.5), TypeError, "design_gait: argument 'order' must be an integer"),
+    (lambda: design_gait(SNAKE, limit=4.0), ValueError, "design_gait: argument 'limit' must be below pi"),
+    (lambda: design_gait(SNAKE, limit=-1.0), ValueError, "design_gait: argument 'limit' must be a positive number"),
+    (lambda: design_gait(SNAKE, margin=-0.1), ValueError, "design_gait: argument 'margin' must be a finite number >= 0"),
+    (lambda: design_gait(SNAKE, component="z"), ValueError, "design_gait: argument 'component' must be one of"),
+    (lambda: design_gait(SNAKE, initial=ELLIPSE), TypeError, "design_gait: argument 'initial' must be a FourierGait"),
+    (lambda: design_gait(SNAKE, order=1, initial=GAIT), ValueError, "design_gait: argument 'initial' has 2 harmonics"),
+    (lambda: design_gait(SNAKE, samples=4), ValueError, "design_gait: argument 'samples' must be an integer >= 8"),
+    (lambda: design_gait(SNAKE, seed=-1), ValueError, "design_gait: argument 'seed' must be an integer >= 0"),
+    (lambda: design_gait(SNAKE, seed="x"), TypeError, "design_gait: argument 'seed' must be an integer"),
+    (lambda: design_gait(SNAKE, perturbation=math.nan), ValueError, "design_gait: argument 'perturbation'"),
+    (lambda: design_gait(SNAKE, iterations=-1), ValueError, "design_gait: argument 'iterations'"),
+    (lambda: design_gait(geomech.KinematicSnake([1.0] * 4, wheels=(1, 2, 3))), ValueError,
+     "design_gait: argument 'snake' has 3 joints"),
+    (lambda: first_order_objective(SNAKE, ELLIPSE), TypeError, "first_order_objective: argument 'gait'"),
+    (lambda: first_order_objective(SNAKE, GAIT, samples=2), ValueError, "first_order_objective: argument 'samples'"),
+    (lambda: first_order_objective(SNAKE, GAIT, "fast"), ValueError, "first_order_objective: argument 'objective'"),
+    (lambda: path_length(ELLIPSE, samples=2), ValueError, "path_length: argument 'samples'"),
+    (lambda: path_length("gait"), TypeError, "path_length: argument 'gait'"),
+]
+
+
+@pytest.mark.parametrize("call, kind, message", BAD, ids=[m for _, _, m in BAD])
+def test_bad_input_is_refused_in_the_users_words(call, kind, message):
+    with pytest.raises(kind, match="^" + message.replace("(", r"\(").replace(")", r"\)")):
+        call()
+
+
+def test_no_feasible_start_is_refused_clearly():
+    far = geomech.FourierGait([[0.05, 0.3, 0.0], [0.0, 0.0, -0.3]], 2 * np.pi)  # crosses the diagonal
+    with pytest.raises(ValueError, match="design_gait: no feasible gait"):
+        design_gait(SNAKE, order=1, initial=far, samples=16, iterations=0, refine=0)
