@@ -35,6 +35,7 @@ parts:
           - file: book/api/integrators
           - file: book/api/locomotion
           - file: book/api/symbolic
+          - file: book/api/validation
           - file: book/api/drawing
           - file: book/api/manifolds
           - file: book/api/book_paper

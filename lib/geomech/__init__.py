@@ -13,7 +13,9 @@ The package reads like the mathematics it implements, one concept a module:
   the local connection), gaits, the reconstruction of motion, connection vector fields and
   height functions, a gait check, and the Hatton-Choset convention converters;
 * :mod:`geomech.symbolic`: the sympy mirror of the algebra and of the snake's derivation
-  (needs sympy, imported on first access).
+  (needs sympy, imported on first access);
+* :mod:`geomech.validation`: the argument checks every function uses (public, for code built
+  on geomech).
 
 ``import geomech`` needs numpy only.
 """

@@ -29,7 +29,7 @@ import math
 
 import numpy as np
 
-from geomech._validate import as_array, broadcast_batch, is_real_number, require_se2
+from geomech.validation import as_array, broadcast_batch, is_real_number, require_se2
 from geomech.se2 import SE2, _pairwise_scan, right_jacobian_inverse
 
 __all__ = ["rkmk4_increments", "compose_increments", "integrate_body_velocity", "lie_euler"]

@@ -36,7 +36,7 @@ import numbers
 
 import numpy as np
 
-from geomech._validate import as_array, broadcast_batch, positive_integer, require_instance, require_se2, tolerance
+from geomech.validation import as_array, broadcast_batch, positive_integer, require_instance, require_se2, tolerance
 
 __all__ = ["SE2", "hat", "vee", "bracket", "ad", "interpolate", "right_jacobian", "left_jacobian",
            "right_jacobian_inverse", "left_jacobian_inverse", "RIGID_ATOL"]

@@ -50,7 +50,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from geomech._validate import as_array, broadcast_batch, require_se2, tolerance
+from geomech.validation import as_array, broadcast_batch, require_se2, tolerance
 from geomech.se2 import SE2
 
 __all__ = [

@@ -47,7 +47,7 @@ import math
 
 import numpy as np
 
-from geomech._validate import as_array, positive_integer, require_instance
+from geomech.validation import as_array, positive_integer, require_instance
 from geomech.locomotion import connection_fields
 from geomech.locomotion.gaits import Gait
 from geomech.locomotion.snake import KinematicSnake

@@ -50,7 +50,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from geomech._validate import as_array, broadcast_batch, positive_integer, positive_number, require_instance
+from geomech.validation import as_array, broadcast_batch, positive_integer, positive_number, require_instance
 
 __all__ = [
     "Chart", "StereographicChart", "SphericalChart", "TorusAngleChart", "sphere_atlas", "torus_atlas",

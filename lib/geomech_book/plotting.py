@@ -12,7 +12,7 @@ import re
 
 import numpy as np
 
-from geomech._validate import as_array
+from geomech.validation import as_array
 from geomech.se2 import SE2
 
 __all__ = [

@@ -262,7 +262,7 @@ def test_a_size_must_be_a_positive_finite_number(entry, bad):
 
 # ================================================================= finite-difference steps
 # Each entry point states its own range of steps (connection_fields: 1e-5 to 0.1 radians;
-# _validate.step_size: at least 1000 eps times the point's scale); a step outside it, and a
+# validation.step_size: at least 1000 eps times the point's scale); a step outside it, and a
 # step at which x + step rounds to x, is refused with a message naming the argument.
 STEP_ENTRIES = [
     Entry("connection_jacobian", "step", lambda v: connection_fields.connection_jacobian(SNAKE, [0.1, 0.2], step=v)),

@@ -29,7 +29,7 @@ import dataclasses
 import numpy as np
 from numpy.polynomial import legendre
 
-from geomech._validate import (as_array, callback_result, positive_integer, positive_number, require_callable,
+from geomech.validation import (as_array, callback_result, positive_integer, positive_number, require_callable,
                                require_instance, step_size)
 from geomech.locomotion.snake import KinematicSnake
 from geomech.se2 import SE2

@@ -57,7 +57,7 @@ import math
 
 import numpy as np
 
-from geomech._validate import (as_array, is_real_number, positive_integer, positive_number, require_callable,
+from geomech.validation import (as_array, is_real_number, positive_integer, positive_number, require_callable,
                                require_instance)
 from geomech.locomotion.body_frames import connection_in_frame, frame_velocity
 from geomech.locomotion.gaits import Gait

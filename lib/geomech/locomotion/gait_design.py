@@ -12,7 +12,7 @@ import math
 
 import numpy as np
 
-from geomech._validate import positive_integer, positive_number, tolerance
+from geomech.validation import positive_integer, positive_number, tolerance
 from geomech.locomotion import connection_fields
 from geomech.locomotion.gaits import FourierGait, Gait
 from geomech.locomotion.snake import KinematicSnake

@@ -30,7 +30,7 @@ import re
 
 import numpy as np
 
-from geomech._validate import as_array, is_real_number, positive_integer, positive_number, real_number
+from geomech.validation import as_array, is_real_number, positive_integer, positive_number, real_number
 
 __all__ = [
     "Gait",

@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from geomech._validate import as_array
+from geomech.validation import as_array
 
 __all__ = [
     "link_index_to_hatton",

@@ -38,7 +38,7 @@ import math
 
 import numpy as np
 
-from geomech._validate import (
+from geomech.validation import (
     as_array,
     is_real_number,
     positive_integer,

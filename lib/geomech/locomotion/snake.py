@@ -67,7 +67,7 @@ import math
 
 import numpy as np
 
-from geomech._validate import as_array, broadcast_batch, is_real_number, require_se2
+from geomech.validation import as_array, broadcast_batch, is_real_number, require_se2
 from geomech.locomotion.hatton import connection_to_hatton, shape_from_hatton
 from geomech.se2 import SE2
 

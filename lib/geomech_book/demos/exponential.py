@@ -27,7 +27,7 @@ import numbers
 
 import numpy as np
 
-from geomech._validate import as_array
+from geomech.validation import as_array
 from geomech.se2 import SE2, hat
 
 __all__ = [

@@ -27,7 +27,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from geomech._validate import as_array, broadcast_batch
+from geomech.validation import as_array, broadcast_batch
 from geomech.velocities import SIDES, body_velocity, spatial_velocity, transport
 from geomech.se2 import SE2
 

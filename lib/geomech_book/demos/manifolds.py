@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from geomech._validate import as_array, positive_number
+from geomech.validation import as_array, positive_number
 from geomech_book.manifolds import (
     SPHERE_ATOL,
     TangentVector,

@@ -29,7 +29,7 @@ import math
 
 import numpy as np
 
-from geomech._validate import as_array, is_real_number, require_instance
+from geomech.validation import as_array, is_real_number, require_instance
 from geomech.integrators import lie_euler
 from geomech.locomotion.connection_fields import StokesComparison
 from geomech.locomotion.gaits import Gait

@@ -43,7 +43,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from geomech._validate import as_array, require_instance, require_se2
+from geomech.validation import as_array, require_instance, require_se2
 from geomech.velocities import instantaneous_centre
 from geomech.se2 import SE2
 from geomech.locomotion.snake import KinematicSnake

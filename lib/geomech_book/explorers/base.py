@@ -22,7 +22,7 @@ import ipywidgets
 import numpy as np
 import traitlets
 
-from geomech._validate import is_real_number
+from geomech.validation import is_real_number
 
 __all__ = ["Explorer", "ChoiceMixin", "ParameterSlider", "axes_content", "check_parameter", "fixed_width",
            "redrawn_artists", "wrap_lines"]

@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 
-from geomech._validate import require_instance
+from geomech.validation import require_instance
 from geomech.locomotion import connection_fields
 from geomech.locomotion.gaits import EllipseGait
 from geomech.locomotion.snake import KinematicSnake

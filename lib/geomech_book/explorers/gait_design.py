@@ -10,7 +10,7 @@ from geomech.locomotion import connection_fields
 from geomech.locomotion.gait_design import OBJECTIVES, GaitDesign, design_gait, path_length
 from geomech.locomotion.gaits import paper_gait
 from geomech.locomotion.snake import KinematicSnake
-from geomech._validate import require_instance
+from geomech.validation import require_instance
 from geomech_book.drawing import SnakeArtist
 from geomech_book.explorers.base import ChoiceMixin, Explorer, fixed_width
 from geomech_book.figures.gait_design import COLORS, LIMIT_DEG, MARGIN_DEG, draw_design_space

@@ -6,7 +6,7 @@ import textwrap
 
 import numpy as np
 
-from geomech._validate import require_instance
+from geomech.validation import require_instance
 
 from geomech_book.drawing import SnakeArtist
 from geomech_book.plotting import OKABE_ITO, new_axes

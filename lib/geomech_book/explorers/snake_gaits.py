@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from geomech._validate import require_instance
+from geomech.validation import require_instance
 
 from geomech.locomotion import connection_fields
 from geomech_book.drawing import SnakeArtist, draw_connection_field

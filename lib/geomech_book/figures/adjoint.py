@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from geomech._validate import as_array
+from geomech.validation import as_array
 from geomech_book.plotting import pyplot, BODY_OUTLINE, OKABE_ITO, new_axes
 from geomech.velocities import instantaneous_centre, velocity_field
 from geomech_book.plotting import grid

@@ -24,7 +24,7 @@ from __future__ import annotations
 import numpy as np
 
 from geomech_book.demos import exponential as exponential_demos
-from geomech._validate import as_array
+from geomech.validation import as_array
 from geomech.velocities import body_velocity, spatial_velocity
 from geomech_book.plotting import pyplot, BODY_OUTLINE, OKABE_ITO, draw_frame, draw_pose, new_axes
 from geomech.se2 import SE2

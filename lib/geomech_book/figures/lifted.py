@@ -166,7 +166,7 @@ class VelocityGlyph:
 def _defaults(g, g_dot, h, where):
     g = SE2.from_xy_theta(*DEFAULT_G) if g is None else _pose(g, "g", where)
     h = SE2.from_xy_theta(*DEFAULT_H) if h is None else _pose(h, "h", where)
-    from geomech._validate import as_array
+    from geomech.validation import as_array
 
     g_dot = as_array(DEFAULT_G_DOT if g_dot is None else g_dot, "g_dot", (3,), where=where)
     if g_dot.ndim != 1:

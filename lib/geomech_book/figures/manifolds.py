@@ -97,7 +97,7 @@ def figure1(point=(0.55, -0.25, 0.30), z_cut: float = 0.5):
     """
     from matplotlib.patches import FancyArrowPatch
 
-    from geomech._validate import as_array
+    from geomech.validation import as_array
 
     p = as_array(point, "point", (3,), where="figure1")
     if p.shape != (3,) or np.linalg.norm(p) == 0:
@@ -305,7 +305,7 @@ def figure3(cylinder=(0.6, 0.9), torus=(0.6, 1.2), sphere_latlon=(0.45, -0.5)):
     """
     from matplotlib.patches import Rectangle
 
-    from geomech._validate import as_array
+    from geomech.validation import as_array
 
     cq = as_array(cylinder, "cylinder", (2,), where="figure3")
     tq = as_array(torus, "torus", (2,), where="figure3")
@@ -434,7 +434,7 @@ def tangent_bundle_circle(n_fibres: int = 12, vector=(2 * np.pi / 3, 0.8)):
         the ``Figure``; ``fig.fibre_angles``, ``fig.W`` (natural coordinates of ``W``),
         ``fig.projection`` (``pi(W)``), ``fig.ambient_vector`` (``v`` drawn in the plane).
     """
-    from geomech._validate import as_array
+    from geomech.validation import as_array
 
     if not isinstance(n_fibres, (int, np.integer)) or n_fibres < 1:
         raise ValueError(f"tangent_bundle_circle: argument 'n_fibres' must be a positive integer, got {n_fibres!r}")

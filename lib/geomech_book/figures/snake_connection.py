@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from geomech._validate import require_instance
+from geomech.validation import require_instance
 from geomech_book.demos import snake_geometry
 from geomech.locomotion.gaits import paper_gait
 from geomech_book.plotting import pyplot, OKABE_ITO, new_axes

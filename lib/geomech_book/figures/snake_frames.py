@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from geomech._validate import as_array, require_instance
+from geomech.validation import as_array, require_instance
 from geomech_book.demos import snake_geometry
 from geomech_book.drawing import LINK_COLORS, SnakeArtist, _as_pose, link_segments
 from geomech_book.plotting import pyplot, OKABE_ITO, arc, arrow, draw_frame, new_axes

@@ -1,6 +1,6 @@
 """Argument checks shared by the whole library: every argument checked once, in the user's words.
 
-Each public function of :mod:`geomech` passes its arguments through these helpers, so bad
+Each public function of ``geomech`` passes its arguments through these helpers, so bad
 input fails at once with an exception that names the argument the user passed (and the
 function called) and says what was expected, instead of a silent NaN, a ``ComplexWarning``
 or a numpy broadcasting error from deep inside. One helper per kind of input:

@@ -1,4 +1,4 @@
-"""The one validation module, geomech._validate: each helper accepts what it should and refuses the rest.
+"""The one validation module, geomech.validation: each helper accepts what it should and refuses the rest.
 
 The entry points that use these helpers are tried with bad input in ``test_bad_input.py``;
 here each helper is checked on its own, including the borderline values (the smallest
@@ -13,8 +13,8 @@ from fractions import Fraction
 import numpy as np
 import pytest
 
-from geomech import SE2, _validate
-from geomech._validate import (
+from geomech import SE2, validation
+from geomech.validation import (
     MIN_RELATIVE_STEP,
     as_array,
     broadcast_batch,
@@ -32,7 +32,7 @@ from geomech._validate import (
 
 
 def test_doctests():
-    failures, _ = doctest.testmod(_validate, optionflags=doctest.NORMALIZE_WHITESPACE)
+    failures, _ = doctest.testmod(validation, optionflags=doctest.NORMALIZE_WHITESPACE)
     assert failures == 0
 
 
