@@ -25,11 +25,10 @@ increments ``Omega_n`` are computed in one go, and the product
 
 from __future__ import annotations
 
-import math
 
 import numpy as np
 
-from geomech.validation import as_array, broadcast_batch, is_real_number, require_se2
+from geomech.validation import as_array, broadcast_batch, positive_integer, real_number, require_se2
 from geomech.se2 import SE2, _pairwise_scan, right_jacobian_inverse
 
 __all__ = ["rkmk4_increments", "compose_increments", "integrate_body_velocity", "lie_euler"]
@@ -108,11 +107,8 @@ def _require_single_pose(g0, where: str) -> SE2:
 
 def _uniform_grid(t0, t1, steps, where: str) -> np.ndarray:
     """``steps + 1`` equally spaced times from ``t0`` to ``t1`` (the last exactly ``t1``)."""
-    if isinstance(steps, bool) or not isinstance(steps, (int, np.integer)) or steps < 1:
-        raise ValueError(f"{where}: argument 'steps' must be a positive integer, got {steps!r}")
-    for name, value in (("t0", t0), ("t1", t1)):
-        if not is_real_number(value) or not math.isfinite(value):
-            raise ValueError(f"{where}: argument {name!r} must be a finite real number, got {value!r}")
+    steps = positive_integer(steps, "steps", where=where)
+    t0, t1 = real_number(t0, "t0", where=where), real_number(t1, "t1", where=where)
     if not t1 > t0:
         raise ValueError(f"{where}: need t0 < t1, got t0={t0!r}, t1={t1!r}")
     t = t0 + (t1 - t0) / steps * np.arange(steps + 1)

@@ -30,7 +30,7 @@ import re
 
 import numpy as np
 
-from geomech.validation import as_array, is_real_number, positive_integer, positive_number, real_number
+from geomech.validation import as_array, positive_integer, positive_number, real_number
 
 __all__ = [
     "Gait",
@@ -43,11 +43,8 @@ __all__ = [
 
 
 def _positive_period(period, where: str):
-    if period is None:
-        return None
-    if not is_real_number(period) or not math.isfinite(period) or period <= 0:
-        raise ValueError(f"{where}: argument 'period' must be a positive finite number or None, got {period!r}")
-    return float(period)
+    """``None`` (a gait that is not periodic) or a positive period, as a float."""
+    return None if period is None else positive_number(period, "period", where=where)
 
 
 class Gait:
@@ -291,9 +288,7 @@ def paper_gait(phase="25deg", amplitude_deg: float = 40.0) -> FourierGait:
         )
     value, unit = float(m.group(1)), m.group(2)
     phi = math.radians(value) if unit == "deg" else value
-    if not is_real_number(amplitude_deg) or not math.isfinite(amplitude_deg):
-        raise ValueError(f"paper_gait: argument 'amplitude_deg' must be a finite number, got {amplitude_deg!r}")
-    a = math.radians(amplitude_deg)
+    a = math.radians(real_number(amplitude_deg, "amplitude_deg", where="paper_gait"))
     # -A sin(t + phi) = -A sin(phi) cos t - A cos(phi) sin t
     coeffs = [[0.0, 0.0, a], [0.0, -a * math.sin(phi), -a * math.cos(phi)]]
     gait = FourierGait(coeffs, period=2 * np.pi, name=f"paper eq. (121), A = {amplitude_deg:g} deg, phase {phase.strip()}")
