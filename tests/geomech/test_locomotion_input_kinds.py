@@ -183,7 +183,7 @@ NAMING_CASES = [
     (lambda: integrators.integrate_body_velocity(_twist, 0.0, 1.0, 4, g0=SE2.identity((2,))),
      r"integrate_body_velocity: argument 'g0' must be a single SE2"),
     (lambda: integrators.lie_euler(_twist, 1.0, 0.0, 4), r"lie_euler: need t0 < t1"),
-    (lambda: integrators.lie_euler(_twist, 0.0, 1j, 4), r"lie_euler: argument 't1' must be a finite real number"),
+    (lambda: integrators.lie_euler(_twist, 0.0, 1j, 4), r"lie_euler: argument 't1' must be a real number, got complex 1j"),
     (lambda: integrators.lie_euler(_twist, 0.0, 1.0, 2.0), r"lie_euler: argument 'steps' must be an integer, got float 2.0"),
     (lambda: integrators.compose_increments(SE2.identity(), np.zeros(3)), r"compose_increments: argument 'omegas' must have shape \(M, 3\)"),
     (lambda: motion_demos.lateral_velocities(PAPER.simulate(geomech.paper_gait(), steps_per_period=2)),
