@@ -122,6 +122,48 @@ def test_speed_figure_values():
 
 
 # ---------------------------------------------------------------------- the explorer
+# ---------------------------------------------------------------------- curvature and gait design
+def test_curvature_figure_draws_the_library_curvature():
+    fig = figures.curvature_figure(n=11)
+    d, snake = fig.data, figures.make_snake("N5 equal 135")
+    assert d["F"].shape == (11, 11, 3, 4, 4)
+    np.testing.assert_array_equal(d["grid"][..., 2:], np.broadcast_to(d["at"][2:], (11, 11, 2)))
+    np.testing.assert_array_equal(d["F"], geomech.locomotion.connection_fields.curvature(snake, d["grid"]))
+    mesh = fig.axes[1].collections[0]  # F^x_23
+    np.testing.assert_array_equal(np.ma.filled(mesh.get_array(), np.nan).ravel(), d["F"][..., 0, 1, 2].ravel())
+
+
+@pytest.fixture(scope="module")
+def designs():
+    return figures.designed_gaits()
+
+
+def test_designed_gaits_are_better_than_their_start_and_simulated(designs):
+    assert [r["name"] for r in designs] == list(figures.DESIGNS)
+    for r in designs:
+        d, snake = r["design"], r["snake"]
+        assert d.value >= d.start_values.max() and d.limit_margin >= 0 and d.singular_margin >= -0.01
+        np.testing.assert_allclose(r["net_optimum"], snake.simulate(d.gait, steps_per_period=256).net_displacement(),
+                                   atol=1e-12)
+        assert r["efficiency_optimum"] == pytest.approx(r["net_optimum"][0] / geomech.path_length(d.gait))
+        assert check_gait(snake, r["serpenoid"]).ok
+    four = designs[0]
+    assert four["net_optimum"][0] > 5 * four["net_serpenoid"][0]  # the offset serpenoid is slow
+    table = figures.design_table(designs)
+    assert table.count("\n") == 2 * len(designs) + 1 and "| N4 equal 124 | offset serpenoid |" in table
+
+
+def test_design_figure_draws_the_optimum_and_its_motion(designs):
+    fig = figures.design_figure(designs[0], periods=2, steps_per_period=64)
+    d = fig.data
+    np.testing.assert_array_equal(d["optimum"], designs[0]["design"].gait.alpha(d["t"]))
+    np.testing.assert_array_equal(d["serpenoid"], designs[0]["serpenoid"].alpha(d["t"]))
+    tr = designs[0]["snake"].simulate(designs[0]["design"].gait, periods=2, steps_per_period=64)
+    np.testing.assert_allclose(d["trajectory"].x, tr.x, atol=1e-12)
+    path = fig.axes[1].lines[-1].get_xydata()
+    np.testing.assert_allclose(path, np.column_stack([tr.x, tr.y]), atol=1e-12)
+
+
 @pytest.fixture(scope="module")
 def explorer():
     return LongerSnakeExplorer()

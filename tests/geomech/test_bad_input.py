@@ -249,6 +249,7 @@ SIZE_ENTRIES = [
     Entry("minimum_perturbation_frame", "half_width", lambda v: body_frames.minimum_perturbation_frame(SNAKE, [0.8, -0.8], v, 2)),
     Entry("serpenoid_gait", "period", lambda v: geomech.serpenoid_gait(2, 0.5, 1.0, period=v)),
     Entry("design_gait", "limit", lambda v: geomech.design_gait(SNAKE, limit=v)),
+    Entry("default_start", "limit", lambda v: geomech.locomotion.default_start(3, limit=v)),
 ]
 BAD_SIZES = {"zero": 0.0, "negative": -2.0, "nan": np.nan, "inf": np.inf, "string": "2", "complex": 2j,
              "none": None, "bool": True}
@@ -267,6 +268,7 @@ def test_a_size_must_be_a_positive_finite_number(entry, bad):
 STEP_ENTRIES = [
     Entry("connection_jacobian", "step", lambda v: connection_fields.connection_jacobian(SNAKE, [0.1, 0.2], step=v)),
     Entry("distance_to_singular_set", "step", lambda v: connection_fields.distance_to_singular_set(SNAKE, [0.1, 0.2], step=v)),
+    Entry("curvature", "step", lambda v: connection_fields.curvature(geomech.KinematicSnake([1.0] * 5, wheels=(1, 3, 5)), [0.1, 0.2, -0.3, -0.4], step=v)),
 ]
 BAD_STEPS = {"zero": 0.0, "negative": -1e-3, "nan": np.nan, "inf": np.inf, "string": "1e-3", "none": None,
              "1e-300": 1e-300, "1e-17": 1e-17}
@@ -295,6 +297,7 @@ COUNT_ENTRIES = [  # (entry, the smallest count it accepts)
     (Entry("design_gait", "refine", lambda v: geomech.design_gait(SNAKE, refine=v)), 0),
     (Entry("first_order_objective", "samples", lambda v: geomech.first_order_objective(SNAKE, GAIT, samples=v)), 8),
     (Entry("path_length", "samples", lambda v: geomech.path_length(GAIT, samples=v)), 3),
+    (Entry("default_start", "n_joints", lambda v: geomech.locomotion.default_start(v)), 1),
 ]
 WRONG_TYPE_COUNTS = {"float": 2.5, "integral_float": 2.0, "string": "3", "none": None, "bool": True, "nan": np.nan}
 

@@ -9,9 +9,12 @@ import sympy as sp
 import geomech
 from geomech import SE2, bracket
 from geomech.locomotion import connection_fields
+from geomech.locomotion.body_frames import centroid_frame, connection_in_frame
 from geomech.symbolic import snake as snake_symbolic
 
 PAPER = geomech.KinematicSnake.paper(1.0)
+FOUR = geomech.KinematicSnake([1.15, 1.05, 0.95, 0.85], wheels=(1, 2, 4))
+FIVE = geomech.KinematicSnake([1.0] * 5, wheels=(1, 3, 5))
 OFF_DIAGONAL = geomech.EllipseGait([0.5, -0.5], [0.3, 0.2], tilt=0.3)
 
 
@@ -124,6 +127,77 @@ def test_lie_bracket_term(rng):
     assert np.all(br[:, [0, 2]] == 0.0)
     assert np.all(np.isnan(connection_fields.lie_bracket_term(PAPER, [0.2, 0.2])))
     np.testing.assert_allclose(connection_fields.total_lie_bracket(PAPER, a), connection_fields.height_functions(PAPER, a) + br, atol=1e-12)
+
+
+# ---------------------------------------------------------------------- the curvature 2-form, n joints
+def _off_singular(snake, rng, n=12):
+    """Shapes in |alpha| < 0.9 at a first-order distance of at least 0.15 rad from D = 0."""
+    a = rng.uniform(-0.9, 0.9, size=(20 * n, snake.n_joints))
+    return a[connection_fields.distance_to_singular_set(snake, a) > 0.15][:n]
+
+
+def test_curvature_of_two_joints_is_the_height_functions_and_bracket(rng):
+    a = _random_shapes(rng)
+    F, total = connection_fields.curvature(PAPER, a), connection_fields.curvature(PAPER, a, total=True)
+    assert F.shape == (len(a), 3, 2, 2)
+    np.testing.assert_array_equal(F[..., 0, 1], connection_fields.height_functions(PAPER, a))  # one code path
+    np.testing.assert_array_equal(total[..., 0, 1], connection_fields.total_lie_bracket(PAPER, a))
+    np.testing.assert_array_equal(-F[..., 1, 0], connection_fields.height_functions(PAPER, a))
+    assert np.all(np.isnan(connection_fields.curvature(PAPER, [0.3, 0.3])))
+    beta = lambda alpha: centroid_frame(PAPER, alpha)  # noqa: E731 - the frame= argument: the same code path
+    np.testing.assert_array_equal(connection_fields.curvature(PAPER, a, frame=beta, total=True)[..., 0, 1],
+                                  connection_fields.total_lie_bracket(PAPER, a, frame=beta))
+
+
+def test_curvature_in_another_frame_is_the_line_integral_of_its_connection(rng):
+    beta = lambda alpha: centroid_frame(FIVE, alpha)  # noqa: E731
+    a0 = _off_singular(FIVE, rng, 1)[0]
+    F = connection_fields.curvature(FIVE, a0, frame=beta)
+    t, r = 2 * np.pi * np.arange(64) / 64, 0.01
+    alpha = a0 + r * (np.cos(t)[:, None] * np.eye(4)[1] + np.sin(t)[:, None] * np.eye(4)[3])
+    alpha_dot = r * (-np.sin(t)[:, None] * np.eye(4)[1] + np.cos(t)[:, None] * np.eye(4)[3])
+    loop = np.einsum("mki,mi->k", connection_in_frame(FIVE, alpha, beta), alpha_dot) * (2 * np.pi / 64)
+    np.testing.assert_allclose(loop / (np.pi * r**2), F[:, 1, 3], rtol=2e-3, atol=2e-3 * np.abs(F).max())
+
+
+@pytest.mark.parametrize("snake", [FOUR, FIVE], ids=["four links", "five links"])
+def test_curvature_is_antisymmetric_and_the_exterior_derivative(snake, rng):
+    a = _off_singular(snake, rng)
+    F, total = connection_fields.curvature(snake, a), connection_fields.curvature(snake, a, total=True)
+    n = snake.n_joints
+    assert F.shape == total.shape == (len(a), 3, n, n)
+    np.testing.assert_array_equal(F, -np.swapaxes(F, -1, -2))
+    np.testing.assert_array_equal(total, -np.swapaxes(total, -1, -2))
+    dA = connection_fields.connection_jacobian(snake, a)  # dA[k, i, j] = d A_ki / d alpha_j
+    A = snake.connection(a)
+    for i in range(n):
+        for j in range(n):
+            np.testing.assert_allclose(F[..., i, j], dA[..., :, j, i] - dA[..., :, i, j], atol=1e-13)
+            np.testing.assert_allclose(total[..., i, j] - F[..., i, j], bracket(A[..., i], A[..., j]), atol=1e-12)
+
+
+@pytest.mark.parametrize("snake", [FOUR, FIVE], ids=["four links", "five links"])
+def test_curvature_is_the_line_integral_around_small_loops_stokes(snake, rng):
+    """oint A^k dalpha around a circle of radius r in the (i, j) plane = F^k_ij pi r^2 (1 + O(r^2))."""
+    a0 = _off_singular(snake, rng, 1)[0]
+    F = connection_fields.curvature(snake, a0)
+    t = 2 * np.pi * np.arange(64) / 64
+    r = 0.01
+    for i, j in [(0, 1), (1, 2), (0, snake.n_joints - 1)]:
+        e_i, e_j = np.eye(snake.n_joints)[i], np.eye(snake.n_joints)[j]
+        alpha = a0 + r * (np.cos(t)[:, None] * e_i + np.sin(t)[:, None] * e_j)
+        alpha_dot = r * (-np.sin(t)[:, None] * e_i + np.cos(t)[:, None] * e_j)
+        loop = np.einsum("mki,mi->k", snake.connection(alpha), alpha_dot) * (2 * np.pi / 64)
+        np.testing.assert_allclose(loop / (np.pi * r**2), F[:, i, j], rtol=2e-3, atol=2e-3 * np.abs(F).max())
+
+
+def test_fields_and_distance_for_more_joints(rng):
+    a = _off_singular(FIVE, rng)
+    np.testing.assert_array_equal(connection_fields.connection_field(FIVE, a, "theta"), FIVE.connection(a)[:, 2])
+    report = geomech.check_gait(FIVE, geomech.serpenoid_gait(4, 0.5, 1.0))
+    assert np.all(connection_fields.distance_to_singular_set(FIVE, report.alpha_at_crossings) < 1e-8)
+    d = connection_fields.distance_to_singular_set(FIVE, a)
+    assert np.all(d > 0.15)
 
 
 def test_field_arrows():
@@ -268,8 +342,13 @@ def test_paper_gait_encloses_the_singular_set(phase):
     "call, exc, pattern",
     [
         (lambda: connection_fields.connection_field("snake", [0.1, 0.2], "x"), TypeError, "'snake' must be a KinematicSnake"),
-        (lambda: connection_fields.connection_field(geomech.KinematicSnake([1, 1, 1, 1], wheels=(1, 2, 4)), [0.1, 0.2, 0.3], "x"),
-         ValueError, "'snake' has 3 joints"),
+        (lambda: connection_fields.height_functions(FIVE, [0.1, 0.2, 0.3, 0.4]), ValueError,
+         "height_functions: argument 'snake' has 4 joints"),
+        (lambda: connection_fields.curvature(FIVE, [0.1, 0.2]), ValueError, r"curvature: argument 'alpha' must have shape \(\.\.\., 4\)"),
+        (lambda: connection_fields.curvature(FIVE, [0.1, 0.2, 0.3, 0.4], step=1.0), ValueError, "curvature: argument 'step'"),
+        (lambda: connection_fields.curvature(FIVE, [0.1, 0.2, 0.3, 0.4], total=1), TypeError, "curvature: argument 'total'"),
+        (lambda: connection_fields.curvature(geomech.KinematicSnake([1] * 5, wheels=(1, 3)), [0.1] * 4), ValueError,
+         "curvature: argument 'snake' has no local connection"),
         (lambda: connection_fields.connection_field(geomech.KinematicSnake([1, 1, 1]).__class__([1, 1, 1], wheels=(1, 2)), [0.1, 0.2], "x"),
          ValueError, "'snake' has no local connection"),
         (lambda: connection_fields.connection_field(PAPER, [0.1, 0.2, 0.3], "x"), ValueError, r"'alpha' must have shape \(\.\.\., 2\)"),

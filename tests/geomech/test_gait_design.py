@@ -16,13 +16,20 @@ import pytest
 
 import geomech
 from geomech.locomotion import connection_fields
-from geomech.locomotion.gait_design import OBJECTIVES, design_gait, first_order_objective, path_length
+from geomech.locomotion.gait_design import OBJECTIVES, default_start, design_gait, first_order_objective, path_length
 
 SNAKE = geomech.KinematicSnake.paper()
 LIMIT, MARGIN = math.radians(40.0), math.radians(5.0)
 SMALL = dict(order=1, samples=64, iterations=15, refine=3, starts=2, seed=1)
 # an order-2 gait below the diagonal, clockwise, far from the singular set
 GAIT = geomech.FourierGait([[0.45, 0.2, 0.03, 0.02, -0.01], [-0.4, 0.02, -0.18, 0.01, 0.03]], 2 * np.pi)
+
+
+# snakes with three wheels and three or four joints (the longer-snakes chapter's), and gaits on one side of D = 0
+LONGER = {4: geomech.KinematicSnake([1.0] * 4, wheels=(1, 2, 4)), 5: geomech.KinematicSnake([1.0] * 5, wheels=(1, 3, 5))}
+LONGER_GAIT = {n: geomech.FourierGait(np.pad(default_start(n - 1, math.radians(60)).coefficients, ((0, 0), (0, 2)))
+                                      + 0.02 * np.random.default_rng(n).standard_normal((n - 1, 5)), 2 * np.pi)
+               for n in LONGER}
 
 
 @pytest.fixture(scope="module")
@@ -42,6 +49,59 @@ def test_gradient_matches_finite_differences(objective):
         minus = first_order_objective(SNAKE, geomech.FourierGait(c - e, GAIT.period), objective)[0]
         numeric[idx] = (plus - minus) / (2 * h)
     np.testing.assert_allclose(grad, numeric, rtol=1e-6, atol=1e-8 * np.abs(numeric).max())
+
+
+@pytest.mark.parametrize("n", sorted(LONGER))
+@pytest.mark.parametrize("objective", OBJECTIVES)
+def test_gradient_for_more_joints_matches_finite_differences(n, objective):
+    snake, gait = LONGER[n], LONGER_GAIT[n]
+    value, grad = first_order_objective(snake, gait, objective, samples=64)
+    assert grad.shape == (n - 1, 5) and np.isfinite(value)
+    h, c = 1e-5, np.asarray(gait.coefficients)
+    numeric = np.zeros_like(c)
+    for idx in np.ndindex(c.shape):
+        e = np.zeros_like(c)
+        e[idx] = h
+        numeric[idx] = (first_order_objective(snake, geomech.FourierGait(c + e, gait.period), objective, samples=64)[0]
+                        - first_order_objective(snake, geomech.FourierGait(c - e, gait.period), objective,
+                                                samples=64)[0]) / (2 * h)
+    np.testing.assert_allclose(grad, numeric, rtol=1e-6, atol=1e-8 * np.abs(numeric).max())
+
+
+def test_default_start_for_two_joints_is_the_clockwise_circle_and_longer_snakes_stay_on_one_side():
+    np.testing.assert_array_equal(default_start(2, 0.8).coefficients, [[0.4, 0.2, 0.0], [-0.4, 0.0, -0.2]])
+    t = np.linspace(0.0, 2 * np.pi, 256, endpoint=False)
+    for snake in LONGER.values():
+        gait = default_start(snake.n_joints, math.radians(40))
+        D = snake.constraint_determinant(gait.alpha(t))
+        assert np.all(D > 0) and snake.simulate(gait, steps_per_period=64).net_displacement()[0] > 0.1
+
+
+@pytest.fixture(scope="module")
+def longer_designs():
+    return {n: design_gait(LONGER[n], order=1, limit=math.radians(50), samples=32, iterations=8, refine=2, starts=2,
+                           seed=3, steps_per_period=48) for n in LONGER}
+
+
+@pytest.mark.parametrize("n", sorted(LONGER))
+def test_longer_snake_optimum_beats_its_start_meets_its_constraints_and_is_confirmed(longer_designs, n):
+    d, snake, limit = longer_designs[n], LONGER[n], math.radians(50)
+    assert d.gait.coefficients.shape == (n - 1, 3)
+    assert d.value >= d.start_values.max() and d.value > 1.5 * d.start_values.max()
+    alpha = d.gait.alpha(np.linspace(0.0, d.gait.period, 2048))
+    assert np.abs(alpha).max() <= limit and d.limit_margin >= 0
+    assert connection_fields.distance_to_singular_set(snake, alpha).min() >= 0.99 * MARGIN
+    assert np.all(snake.constraint_determinant(alpha) > 0) and len(geomech.check_gait(snake, d.gait).crossings) == 0
+    net = snake.simulate(d.gait, steps_per_period=512).net_displacement()  # independent, finer
+    np.testing.assert_allclose(d.net, net, atol=1e-4 * np.abs(net).max())
+    assert d.value == pytest.approx(net[0], rel=1e-4)
+
+
+def test_longer_snake_design_is_reproducible_from_a_seed():
+    kw = dict(order=1, limit=math.radians(50), samples=16, iterations=3, refine=1, starts=2, steps_per_period=32)
+    a, b = design_gait(LONGER[5], seed=4, **kw), design_gait(LONGER[5], seed=4, **kw)
+    np.testing.assert_array_equal(a.gait.coefficients, b.gait.coefficients)
+    np.testing.assert_array_equal(a.history, b.history)
 
 
 def test_first_order_objective_is_the_stokes_estimate():
@@ -154,8 +214,11 @@ BAD = [
     (lambda: design_gait(SNAKE, seed="x"), TypeError, "design_gait: argument 'seed' must be an integer"),
     (lambda: design_gait(SNAKE, perturbation=math.nan), ValueError, "design_gait: argument 'perturbation'"),
     (lambda: design_gait(SNAKE, iterations=-1), ValueError, "design_gait: argument 'iterations'"),
-    (lambda: design_gait(geomech.KinematicSnake([1.0] * 4, wheels=(1, 2, 3))), ValueError,
-     "design_gait: argument 'snake' has 3 joints"),
+    (lambda: design_gait(geomech.KinematicSnake([1.0] * 4, wheels=(1, 2))), ValueError,
+     "design_gait: argument 'snake' has no local connection"),
+    (lambda: design_gait(LONGER[4], initial=GAIT), TypeError, "design_gait: argument 'initial' must be a FourierGait of 3"),
+    (lambda: first_order_objective(LONGER[5], GAIT), TypeError, "first_order_objective: argument 'gait' must be a FourierGait of 4"),
+    (lambda: default_start(0), ValueError, "default_start: argument 'n_joints' must be an integer >= 1"),
     (lambda: first_order_objective(SNAKE, ELLIPSE), TypeError, "first_order_objective: argument 'gait'"),
     (lambda: first_order_objective(SNAKE, GAIT, samples=2), ValueError, "first_order_objective: argument 'samples'"),
     (lambda: first_order_objective(SNAKE, GAIT, "fast"), ValueError, "first_order_objective: argument 'objective'"),

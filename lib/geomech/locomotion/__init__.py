@@ -32,7 +32,8 @@ from geomech.locomotion.snake import KinematicSnake
 from geomech.locomotion.reconstruction import GaitCheck, Trajectory, check_gait, simulate
 from geomech.locomotion.body_frames import (PolynomialFrame, centroid_frame, connection_in_frame, frame_velocity,
                                             minimum_perturbation_frame)
-from geomech.locomotion.gait_design import OBJECTIVES, GaitDesign, design_gait, first_order_objective, path_length
+from geomech.locomotion.gait_design import (OBJECTIVES, GaitDesign, default_start, design_gait, first_order_objective,
+                                            path_length)
 from geomech.locomotion import body_frames, gait_design, connection_fields, gaits, hatton, reconstruction, snake
 
 __all__ = [
@@ -58,6 +59,7 @@ __all__ = [
     "PolynomialFrame",
     "minimum_perturbation_frame",
     "design_gait",
+    "default_start",
     "GaitDesign",
     "first_order_objective",
     "path_length",

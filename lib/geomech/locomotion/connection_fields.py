@@ -21,6 +21,9 @@ Hatton's ``sysplotter`` writes ``xi = -A_h alpha_dot`` with the joint order reve
 * the **Lie bracket term** is ``[A_1, A_2]``, the se(2) bracket of the two columns
   (:func:`lie_bracket_term`), and the **total Lie bracket** is
   ``DA = dA + [A_1, A_2]`` (:func:`total_lie_bracket`);
+* for ``n`` joints (a snake with three wheels and ``N = n + 1`` links) the curvature 2-form
+  ``F^k_ij = dA_kj/d alpha_i - dA_ki/d alpha_j`` and the brackets ``[A_i, A_j]`` of all pairs
+  of columns (:func:`curvature`): the three functions above are its ``(1, 2)`` component;
 * for a gait ``phi`` running counter-clockwise around a region ``Omega`` on which ``A`` is
   smooth, Stokes' theorem gives ``oint_phi A dalpha = iint_Omega dA`` exactly, and the net
   displacement ``log(g(0)^-1 g(T))`` equals ``iint_Omega DA`` up to terms of third order in
@@ -71,6 +74,7 @@ __all__ = [
     "shape_grid",
     "connection_field",
     "connection_jacobian",
+    "curvature",
     "height_functions",
     "lie_bracket_term",
     "total_lie_bracket",
@@ -118,9 +122,10 @@ def component_index(component) -> int:
     )
 
 
-def _check_snake(snake, where: str) -> KinematicSnake:
+def _check_snake(snake, where: str, any_joints: bool = False) -> KinematicSnake:
+    """A snake with a local connection; with two joints (a plane of shapes) unless ``any_joints``."""
     require_instance(snake, KinematicSnake, "snake", where=where)
-    if snake.n_joints != 2:
+    if snake.n_joints != 2 and not any_joints:
         raise ValueError(
             f"{where}: argument 'snake' has {snake.n_joints} joints; connection vector fields on a "
             "plane of shapes need a three-link snake (two joints)"
@@ -151,8 +156,8 @@ def _difference_step(step, where: str, smallest: float) -> float:
     return float(step)
 
 
-def _shapes(alpha, where: str) -> np.ndarray:
-    return as_array(alpha, "alpha", (2,), where=where)
+def _shapes(alpha, where: str, n: int = 2) -> np.ndarray:
+    return as_array(alpha, "alpha", (n,), where=where)
 
 
 def _connection(snake, a, frame, where: str) -> np.ndarray:
@@ -205,18 +210,18 @@ def connection_field(snake: KinematicSnake, alpha, component, frame=None) -> np.
     field is NaN on the singular set ``D = 0``, where it is infinite.
 
     Args:
-        snake: a three-link :class:`~geomech.locomotion.snake.KinematicSnake`.
-        alpha: shapes ``(..., 2)`` in radians.
+        snake: a :class:`~geomech.locomotion.snake.KinematicSnake` with three wheels (``n`` joints).
+        alpha: shapes ``(..., n)`` in radians.
         component: ``"x"``, ``"y"`` or ``"theta"``.
         frame: ``beta(alpha) -> SE2``, the body frame relative to the body link (default the link).
 
     Returns:
-        ``(..., 2)``: ``(A_k1, A_k2)`` at every shape.
+        ``(..., n)``: ``(A_k1, ..., A_kn)`` at every shape.
     """
     where = "connection_field"
-    _check_snake(snake, where)
+    _check_snake(snake, where, any_joints=True)
     k = component_index(component)
-    return _connection(snake, _shapes(alpha, where), frame, where)[..., k, :]
+    return _connection(snake, _shapes(alpha, where, snake.n_joints), frame, where)[..., k, :]
 
 
 def connection_jacobian(snake: KinematicSnake, alpha, step: float = DEFAULT_STEP, frame=None) -> np.ndarray:
@@ -229,27 +234,82 @@ def connection_jacobian(snake: KinematicSnake, alpha, step: float = DEFAULT_STEP
     stencil straddles or nearly touches the pole of ``A``.
 
     Args:
-        snake: a three-link snake.
-        alpha: shapes ``(..., 2)``.
+        snake: a snake with three wheels and ``n`` joints.
+        alpha: shapes ``(..., n)``.
         step: the difference step in radians, in ``[1e-5, 0.1]``.
         frame: the body frame, as in :func:`connection_field`.
 
     Returns:
-        ``(..., 3, 2, 2)``.
+        ``(..., 3, n, n)``.
     """
     where = "connection_jacobian"
-    _check_snake(snake, where)
-    a = _shapes(alpha, where)
-    h = _difference_step(step, where, smallest=1e-5)
-    out = np.empty(a.shape[:-1] + (3, 2, 2))
-    for j in range(2):
-        e = np.zeros(2)
+    _check_snake(snake, where, any_joints=True)
+    return _jacobian(snake, _shapes(alpha, where, snake.n_joints), _difference_step(step, where, 1e-5), frame, where)
+
+
+def _jacobian(snake, a, h, frame, where):
+    n = a.shape[-1]
+    out = np.empty(a.shape[:-1] + (3, n, n))
+    for j in range(n):
+        e = np.zeros(n)
         e[j] = h
         A = [_connection(snake, a + s * e, frame, where) for s in (2, 1, -1, -2)]
-        d = (-A[0] + 8.0 * A[1] - 8.0 * A[2] + A[3]) / (12.0 * h)
-        out[..., j] = d
-    near = distance_to_singular_set(snake, a) < 4.0 * h
-    out[near] = np.nan
+        out[..., j] = (-A[0] + 8.0 * A[1] - 8.0 * A[2] + A[3]) / (12.0 * h)
+    out[distance_to_singular_set(snake, a) < 4.0 * h] = np.nan
+    return out
+
+
+def curvature(snake: KinematicSnake, alpha, step: float = DEFAULT_STEP, frame=None, total: bool = False) -> np.ndarray:
+    r"""The curvature 2-form of the connection for ``n`` joints: ``F[..., k, i, j]``, antisymmetric in ``i, j``.
+
+    Row ``k`` of ``A`` is the 1-form ``A^k = sum_j A_kj dalpha_j``; its exterior derivative is
+
+        dA^k = sum_{i<j} F^k_ij dalpha_i ^ dalpha_j,     F^k_ij = d A_kj / d alpha_i - d A_ki / d alpha_j
+
+    (from ``d(f dalpha_j) = sum_i d_i f dalpha_i ^ dalpha_j`` and ``dalpha_j ^ dalpha_i =
+    -dalpha_i ^ dalpha_j``). By Stokes' theorem a small loop of signed area ``s`` in the
+    plane of joints ``i, j`` gives ``oint A^k dalpha = F^k_ij s + O(s^{3/2})``. With
+    ``total=True`` the Lie bracket term ``[A_i, A_j]`` of the columns is added (the total Lie
+    bracket, whose integral is the net displacement of a small loop to second order). For two
+    joints the ``(0, 1)`` component is :func:`height_functions` (:func:`total_lie_bracket`).
+
+    Args:
+        snake: a snake with three wheels and ``n`` joints.
+        alpha: shapes ``(..., n)``.
+        step: finite-difference step (see :func:`connection_jacobian`).
+        frame: the body frame, as in :func:`connection_field`.
+        total: add ``[A_i, A_j]``.
+
+    Returns:
+        ``(..., 3, n, n)`` (NaN near the singular set).
+
+    Example:
+        >>> import geomech
+        >>> snake = geomech.KinematicSnake([1.0] * 5, wheels=(1, 3, 5))
+        >>> F = curvature(snake, [0.6, 0.4, -0.3, -0.5])
+        >>> F.shape, bool(np.allclose(F, -np.swapaxes(F, -1, -2)))
+        ((3, 4, 4), True)
+    """
+    if not isinstance(total, (bool, np.bool_)):
+        raise TypeError(f"curvature: argument 'total' must be True or False, got {total!r}")
+    return _curvature(snake, alpha, step, frame, "curvature", True, bool(total))
+
+
+def _curvature(snake, alpha, step, frame, where, exterior: bool, lie_bracket: bool):
+    """``dA`` (if ``exterior``) plus ``[A_i, A_j]`` (if ``lie_bracket``), ``(..., 3, n, n)``."""
+    _check_snake(snake, where, any_joints=True)
+    a = _shapes(alpha, where, snake.n_joints)
+    out = 0.0
+    if exterior:
+        dA = _jacobian(snake, a, _difference_step(step, where, 1e-5), frame, where)
+        out = np.swapaxes(dA, -1, -2) - dA
+    if lie_bracket:
+        A = _connection(snake, a, frame, where)
+        bad = ~np.all(np.isfinite(A), axis=(-2, -1))
+        cols = np.swapaxes(np.where(bad[..., None, None], 0.0, A), -1, -2)  # (..., n, 3): the columns A_i
+        br = np.moveaxis(bracket(cols[..., :, None, :], cols[..., None, :, :]), -1, -3)
+        br[bad] = np.nan
+        out = out + br
     return out
 
 
@@ -261,9 +321,9 @@ def height_functions(snake: KinematicSnake, alpha, step: float = DEFAULT_STEP, f
         dA^k = d A_k2 / d alpha_1 - d A_k1 / d alpha_2          (k = x, y, theta)
 
     the exterior derivative of the row ``A^k dalpha`` (Hatton & Choset 2011, for ``xi = +A
-    alpha_dot``). By Stokes' theorem its integral over a region bounded by a
-    counter-clockwise gait equals the line integral of the row along the gait, provided
-    ``A`` is smooth on the region.
+    alpha_dot``): the ``(1, 2)`` component of :func:`curvature`. By Stokes' theorem its
+    integral over a region bounded by a counter-clockwise gait equals the line integral of
+    the row along the gait, provided ``A`` is smooth on the region.
 
     Args:
         snake: a three-link snake.
@@ -274,9 +334,12 @@ def height_functions(snake: KinematicSnake, alpha, step: float = DEFAULT_STEP, f
     Returns:
         ``(..., 3)`` (NaN near the singular set).
     """
-    _difference_step(step, "height_functions", smallest=1e-5)  # named in the caller's words
-    dA = connection_jacobian(snake, alpha, step, frame)
-    return dA[..., :, 1, 0] - dA[..., :, 0, 1]
+    return _plane_component(snake, alpha, step, frame, "height_functions", True, False)
+
+
+def _plane_component(snake, alpha, step, frame, where, exterior, lie_bracket):
+    _check_snake(snake, where)
+    return _curvature(snake, alpha, step, frame, where, exterior, lie_bracket)[..., :, 0, 1]
 
 
 def lie_bracket_term(snake: KinematicSnake, alpha, frame=None) -> np.ndarray:
@@ -286,7 +349,8 @@ def lie_bracket_term(snake: KinematicSnake, alpha, frame=None) -> np.ndarray:
     non-commutativity of SE(2): moving along ``A_1``, then ``A_2``, then back along both
     does not return the body. For the paper's snake only its ``y`` entry is non-zero:
     ``[A_1, A_2] = (0, A_theta1 A_x2 - A_theta2 A_x1, 0)`` because the ``y`` row of ``A``
-    vanishes (in the body link's frame).
+    vanishes (in the body link's frame). The ``(1, 2)`` component of the bracket part of
+    :func:`curvature`.
 
     Args:
         snake: a three-link snake.
@@ -296,14 +360,7 @@ def lie_bracket_term(snake: KinematicSnake, alpha, frame=None) -> np.ndarray:
     Returns:
         ``(..., 3)`` (NaN on the singular set).
     """
-    where = "lie_bracket_term"
-    _check_snake(snake, where)
-    A = _connection(snake, _shapes(alpha, where), frame, where)
-    bad = ~np.all(np.isfinite(A), axis=(-2, -1))
-    safe = np.where(bad[..., None, None], 0.0, A)
-    out = bracket(safe[..., :, 0], safe[..., :, 1])
-    out[bad] = np.nan
-    return out
+    return _plane_component(snake, alpha, DEFAULT_STEP, frame, "lie_bracket_term", False, True)
 
 
 def total_lie_bracket(snake: KinematicSnake, alpha, step: float = DEFAULT_STEP, frame=None) -> np.ndarray:
@@ -312,7 +369,7 @@ def total_lie_bracket(snake: KinematicSnake, alpha, step: float = DEFAULT_STEP, 
     For a small counter-clockwise gait around a region ``Omega`` on which ``A`` is smooth,
     ``log(g(0)^-1 g(T)) = iint_Omega DA + O(size^3)`` (Hatton & Choset's total Lie bracket,
     here for ``xi = +A alpha_dot``; their ``xi = -A_h alpha_dot`` flips the sign of the
-    ``dA`` term).
+    ``dA`` term). The ``(1, 2)`` component of ``curvature(..., total=True)``.
 
     Args:
         snake: a three-link snake.
@@ -323,8 +380,7 @@ def total_lie_bracket(snake: KinematicSnake, alpha, step: float = DEFAULT_STEP, 
     Returns:
         ``(..., 3)``.
     """
-    _difference_step(step, "total_lie_bracket", smallest=1e-5)
-    return height_functions(snake, alpha, step, frame) + lie_bracket_term(snake, alpha, frame)
+    return _plane_component(snake, alpha, step, frame, "total_lie_bracket", True, True)
 
 
 def field_arrows(field, spacing: float, saturation: float | None = None) -> np.ndarray:
@@ -525,28 +581,24 @@ def distance_to_singular_set(snake: KinematicSnake, alpha, step: float = 1e-6) -
     r"""First-order distance of each shape to the singular set: ``|D| / |grad D|``.
 
     For the paper's snake ``D = 0`` is the diagonal ``alpha_1 = alpha_2`` and this is close
-    to the Euclidean distance ``|alpha_1 - alpha_2| / sqrt(2)`` near it.
+    to the Euclidean distance ``|alpha_1 - alpha_2| / sqrt(2)`` near it. The same in any
+    number of joints (``D = 0`` a hypersurface).
 
     Args:
-        snake: a three-link snake.
-        alpha: shapes ``(..., 2)``.
+        snake: a snake with three wheels and ``n`` joints.
+        alpha: shapes ``(..., n)``.
         step: central-difference step of the gradient, in ``[1e-9, 0.1]``.
 
     Returns:
         ``(...)`` in radians.
     """
     where = "distance_to_singular_set"
-    _check_snake(snake, where)
-    a = _shapes(alpha, where)
+    _check_snake(snake, where, any_joints=True)
+    a = _shapes(alpha, where, snake.n_joints)
     h = _difference_step(step, where, smallest=1e-9)
     D = snake.constraint_determinant(a)
-    grad = np.stack(
-        [
-            (snake.constraint_determinant(a + e) - snake.constraint_determinant(a - e)) / (2 * h)
-            for e in (np.array([h, 0.0]), np.array([0.0, h]))
-        ],
-        axis=-1,
-    )
+    grad = np.stack([(snake.constraint_determinant(a + e) - snake.constraint_determinant(a - e)) / (2 * h)
+                     for e in np.eye(a.shape[-1]) * h], axis=-1)
     return np.abs(D) / np.maximum(np.linalg.norm(grad, axis=-1), 1e-300)
 
 

@@ -1,9 +1,10 @@
-r"""Gait design: the Fourier gait that moves a three-link snake farthest, or most efficiently, per cycle.
+r"""Gait design: the Fourier gait that moves a snake with three wheels farthest, or most efficiently, per cycle.
 
 :func:`design_gait` maximises the net displacement per cycle (``"displacement"``) or that per unit path length
 in shape space (``"efficiency"``, :func:`path_length`) within joint limits and a margin from ``D = 0``: SLSQP
 (scipy, imported when used) on the first-order estimate with its exact gradient (:func:`first_order_objective`),
-then on the simulated objective by finite differences."""
+then on the simulated objective by finite differences. Any number ``n`` of joints: the gradient uses the
+curvature 2-form :func:`~geomech.locomotion.connection_fields.curvature`."""
 
 from __future__ import annotations
 
@@ -17,16 +18,17 @@ from geomech.locomotion import connection_fields
 from geomech.locomotion.gaits import FourierGait, Gait
 from geomech.locomotion.snake import KinematicSnake
 
-__all__ = ["OBJECTIVES", "GaitDesign", "path_length", "first_order_objective", "design_gait"]
+__all__ = ["OBJECTIVES", "GaitDesign", "path_length", "first_order_objective", "default_start", "design_gait"]
 
 #: The objectives :func:`design_gait` maximises.
 OBJECTIVES = ("displacement", "efficiency")
 
 
 def _check(snake, gait, objective, component, where: str, name: str = "gait") -> int:
-    connection_fields._check_snake(snake, where)
-    if not isinstance(gait, FourierGait) or gait.n_shape != 2:
-        raise TypeError(f"{where}: argument '{name}' must be a FourierGait of 2 joint angles, got {gait!r:.60}")
+    connection_fields._check_snake(snake, where, any_joints=True)
+    if not isinstance(gait, FourierGait) or gait.n_shape != snake.n_joints:
+        raise TypeError(f"{where}: argument '{name}' must be a FourierGait of {snake.n_joints} joint angles (the "
+                        f"snake's), got {gait!r:.60}")
     if objective not in OBJECTIVES:
         raise ValueError(f"{where}: argument 'objective' must be one of {OBJECTIVES}, got {objective!r}")
     try:
@@ -61,19 +63,22 @@ def path_length(gait: Gait, samples: int = 256) -> float:
 
 def first_order_objective(snake: KinematicSnake, gait: FourierGait, objective: str = "displacement",
                           component="x", samples: int = 128) -> tuple[float, np.ndarray]:
-    r"""``(J, dJ/dc)``: the first-order objective and its exact gradient ``(2, 2n + 1)`` in the coefficients ``c``.
+    r"""``(J, dJ/dc)``: the first-order objective and its exact gradient ``(n, 2 order + 1)`` in the coefficients ``c``.
 
-    ``J = oint A^k . dalpha = int_0^T A^k(alpha) . alpha_dot dt`` (``= iint dA^k`` inside, by Stokes),
-    or ``J / P`` for ``"efficiency"``. Vary the gait by ``delta alpha``, integrate the term
-    ``A_i delta alpha_dot_i`` by parts over the period, and ``delta J`` is the boundary-variation formula::
+    ``J = oint A^k . dalpha = int_0^T A^k(alpha) . alpha_dot dt`` (``= iint dA^k`` over a spanning surface, by
+    Stokes), or ``J / P`` for ``"efficiency"``. Vary the gait by ``delta alpha``, integrate the term
+    ``A_i delta alpha_dot_i`` by parts over the period (no boundary term: the gait is closed)::
 
         delta J = int (d_j A_i delta alpha_j alpha_dot_i - d_j A_i alpha_dot_j delta alpha_i) dt
-                = int dA^k(alpha) (delta alpha x alpha_dot) dt,      u x v = u_1 v_2 - u_2 v_1
+                = int F^k_ji delta alpha_j alpha_dot_i dt = int F^k(delta alpha, alpha_dot) dt
 
-    (``dA^k = d_1 A_k2 - d_2 A_k1``, the height function: moving the boundary out adds a strip of
-    height ``dA^k``), with ``d alpha / dc_jq = phi_q(t) e_j``; it needs ``A`` smooth along the gait
-    only. ``dP/dc = int (alpha_dot / |alpha_dot|) . d alpha_dot/dc dt``. Periodic trapezoidal rule
-    on ``samples`` points; NaN if the gait meets ``D = 0``.
+    with ``F^k_ji = d_j A_ki - d_i A_kj`` the curvature 2-form ``dA^k``
+    (:func:`~geomech.locomotion.connection_fields.curvature`): the variation of the line integral of a 1-form
+    along a closed curve is the integral of its exterior derivative contracted with the variation and the
+    tangent. For two joints ``F^k(u, v) = dA^k (u_1 v_2 - u_2 v_1)``, ``dA^k`` the height function: moving the
+    boundary out adds a strip of height ``dA^k``. Here ``d alpha / dc_jq = phi_q(t) e_j``; it needs ``A``
+    smooth along the gait only. ``dP/dc = int (alpha_dot / |alpha_dot|) . d alpha_dot/dc dt``. Periodic
+    trapezoidal rule on ``samples`` points; NaN if the gait meets ``D = 0``.
 
     Example:
         >>> import geomech
@@ -87,8 +92,8 @@ def first_order_objective(snake: KinematicSnake, gait: FourierGait, objective: s
     phi, dphi = _basis(gait.n_harmonics, gait.period, positive_integer(samples, "samples", minimum=8, where=where))
     a, ad, dt = phi @ gait.coefficients.T, dphi @ gait.coefficients.T, gait.period / len(phi)
     value = dt * float(np.einsum("mi,mi->", snake.connection(a, singular="nan")[:, k, :], ad))
-    F = connection_fields.height_functions(snake, a)[:, k]
-    grad = dt * (np.stack([ad[:, 1], -ad[:, 0]]) * F) @ phi  # row j: int F (e_j x alpha_dot) phi_q dt
+    F = connection_fields.curvature(snake, a)[:, k]
+    grad = dt * np.einsum("mji,mi->jm", F, ad) @ phi  # row j: int F^k(e_j, alpha_dot) phi_q dt
     if objective == "efficiency":
         speed = np.linalg.norm(ad, axis=1)
         P, dP = dt * speed.sum(), dt * (ad.T / np.maximum(speed, 1e-300)) @ dphi
@@ -123,7 +128,8 @@ class _Problem:
     """The design problem in the flat coefficients ``x``: objectives, constraints and the log of iterates."""
 
     def __init__(self, snake, objective, k, order, period, samples, steps, limit, margin, side):
-        self.snake, self.objective, self.k, self.shape, self.period = snake, objective, k, (2, 2 * order + 1), period
+        self.snake, self.objective, self.k, self.period = snake, objective, k, period
+        self.shape = (snake.n_joints, 2 * order + 1)
         self.steps, self.margin, self.side, self.samples, self.log = steps, margin, side, samples, []
         self.phi = _basis(order, period, samples)[0]
         self.bound = limit * math.cos(math.pi * order / samples)  # Riesz: then |alpha_j| <= limit everywhere
@@ -151,11 +157,12 @@ class _Problem:
         return np.concatenate([(bound - np.stack([a, -a])).ravel(), self.distance(a) - self.margin])
 
     def jacobian(self, x, h=1e-4):  # of margins: exact for the limits, central differences of the distance
-        a, (m, q) = self.phi @ x.reshape(self.shape).T, self.phi.shape
-        da = np.zeros((m, 2, 2 * q))  # d alpha[sample, joint] / d x
-        da[:, 0, :q], da[:, 1, q:] = self.phi, self.phi
-        grad = np.stack([self.distance(a + e) - self.distance(a - e) for e in np.eye(2) * h], axis=-1) / (2 * h)
-        return np.concatenate([-da.reshape(2 * m, -1), da.reshape(2 * m, -1), np.einsum("mj,mjp->mp", grad, da)])
+        a, (m, q), n = self.phi @ x.reshape(self.shape).T, self.phi.shape, self.shape[0]
+        da = np.zeros((m, n, n * q))  # d alpha[sample, joint] / d x
+        for j in range(n):
+            da[:, j, j * q:(j + 1) * q] = self.phi
+        grad = np.stack([self.distance(a + e) - self.distance(a - e) for e in np.eye(n) * h], axis=-1) / (2 * h)
+        return np.concatenate([-da.reshape(n * m, -1), da.reshape(n * m, -1), np.einsum("mj,mjp->mp", grad, da)])
 
     def record(self, x):
         x, estimate = np.array(x, dtype=float), -self.estimate(x)[0]  # a copy (SLSQP reuses its array); NaN at D = 0
@@ -171,6 +178,28 @@ class _Problem:
         return max((e for e in self.log if e[3] and np.isfinite(e[1])), key=lambda e: e[1], default=(None, -math.inf))
 
 
+def default_start(n_joints: int, limit=math.radians(40.0)) -> FourierGait:
+    r""":func:`design_gait`'s default start: a serpenoid of amplitude ``limit / 4`` about a bent shape, period ``2 pi``.
+
+    ``alpha_j(t) = s_j limit / 2 + limit / 4 sin(t + j pi / 2)`` (``j = 1..n``; the wave runs from the tail, a
+    phase lag of ``-90`` degrees), ``s_j = +1`` for the first ``ceil(n / 2)`` joints and ``-1`` for the others.
+    For two joints it is the clockwise circle about ``(limit / 2, -limit / 2)`` where the paper's snake moves
+    forward; for the longer snakes of the book (wheels 1, 2, 4 on four links, 1, 3, 5 or 2, 3, 4 on five) it
+    stays on one side of ``D = 0`` and moves them forward (a zero-mean serpenoid cannot: it meets ``D = 0``).
+
+    Example:
+        >>> default_start(2, 0.4).coefficients
+        array([[ 0.2,  0.1,  0. ],
+               [-0.2,  0. , -0.1]])
+    """
+    n = positive_integer(n_joints, "n_joints", minimum=1, where="default_start")
+    limit = positive_number(limit, "limit", where="default_start")
+    j = np.arange(n)
+    bend = np.where(j < (n + 1) // 2, 1.0, -1.0) * (limit / 2)
+    return FourierGait(np.stack([bend, np.array([1.0, 0.0, -1.0, 0.0])[j % 4] * (limit / 4),
+                                 np.array([0.0, -1.0, 0.0, 1.0])[j % 4] * (limit / 4)], axis=1), 2 * np.pi)
+
+
 def design_gait(snake: KinematicSnake, objective: str = "displacement", order: int = 2, *, limit=math.radians(40.0),
                 margin=math.radians(5.0), component="x", initial: FourierGait | None = None, starts: int = 1,
                 perturbation=0.02, seed=0, samples: int = 128, iterations: int = 40, refine: int = 20,
@@ -178,11 +207,10 @@ def design_gait(snake: KinematicSnake, objective: str = "displacement", order: i
     r"""The Fourier gait of order ``order`` that maximises ``objective`` of ``component`` (see the module).
 
     Args:
-        snake: a three-link snake; limit: the joint limit (radians, below pi); margin: the smallest first-order
+        snake: a snake with three wheels (``n`` joints); limit: the joint limit (radians, below pi); margin: the smallest first-order
             distance from ``D = 0`` (radians), on the start's side, imposed at ``samples`` times (there
             ``|alpha_j| <= limit cos(pi order / samples)``: by Riesz's lemma ``|alpha_j| <= limit`` everywhere).
-        initial: the start (at most ``order`` harmonics); default a clockwise circle of radius ``limit / 4``
-            about ``(limit / 2, -limit / 2)``, where the paper's snake moves forward.
+        initial: the start (at most ``order`` harmonics); default :func:`default_start`.
         starts, perturbation, seed: ``initial`` plus ``perturbation`` times normal noise from
             ``numpy.random.default_rng(seed)``; the best after the first stage is refined.
         iterations, refine: SLSQP iterations of the two stages (0: none); steps_per_period: of every simulation.
@@ -202,7 +230,8 @@ def design_gait(snake: KinematicSnake, objective: str = "displacement", order: i
     limit, margin = positive_number(limit, "limit", where=where), tolerance(margin, "margin", where=where)
     if limit >= math.pi:
         raise ValueError(f"{where}: argument 'limit' must be below pi (links folding onto each other), got {limit!r}")
-    gait0 = FourierGait([[limit / 2, limit / 4, 0], [-limit / 2, 0, -limit / 4]], 2 * np.pi) if initial is None else initial
+    connection_fields._check_snake(snake, where, any_joints=True)
+    gait0 = default_start(snake.n_joints, limit) if initial is None else initial
     k = _check(snake, gait0, objective, component, where, "initial")
     if gait0.n_harmonics > order:
         raise ValueError(f"{where}: argument 'initial' has {gait0.n_harmonics} harmonics, more than order = {order}")
@@ -222,7 +251,7 @@ def design_gait(snake: KinematicSnake, objective: str = "displacement", order: i
     if c_best is None:
         raise ValueError(f"{where}: no feasible gait found from argument 'initial'; start within the limits")
     gait = FourierGait(c_best, p.period, name=f"{objective}-optimal Fourier gait of order {order}")
-    dense, n = p.margins(c_best, _basis(order, p.period, 8 * p.samples)[0], limit), 32 * p.samples
+    dense, n = p.margins(c_best, _basis(order, p.period, 8 * p.samples)[0], limit), 16 * p.samples * p.shape[0]
     return GaitDesign(gait, objective, float(value), snake.simulate(gait, steps_per_period=p.steps).net_displacement(),
                       float(dense[:n].min()), float(dense[n:].min()), *(np.array([e[i] for e in p.log]) for i in (1, 2, 3)),
                       refined_from, np.array([q.log[0][1] for q in problems]), all(r is None or r.success for r in runs),

@@ -17,6 +17,8 @@ import math
 
 import numpy as np
 
+from geomech.locomotion.connection_fields import curvature, shape_grid
+from geomech.locomotion.gait_design import design_gait, path_length
 from geomech.locomotion.gaits import serpenoid_gait
 from geomech.locomotion.reconstruction import check_gait
 from geomech.locomotion.snake import KinematicSnake
@@ -42,6 +44,11 @@ __all__ = [
     "determinant_figure",
     "motion_figure",
     "speed_figure",
+    "DESIGNS",
+    "designed_gaits",
+    "design_table",
+    "curvature_figure",
+    "design_figure",
 ]
 
 #: The chapter's snakes, name -> (link lengths, wheeled links). "tapered" links shorten from
@@ -394,5 +401,125 @@ def speed_figure(names=("N3 equal 123", "N5 equal 135", "N5 palindromic 135"), l
     ax.legend(fontsize=8)
     fig.tight_layout()
     fig.data = data
+    plt.close(fig)
+    return fig
+
+
+# ---------------------------------------------------------------------- curvature and gait design
+#: The chapter's gait designs, snake name -> keyword arguments of :func:`~geomech.locomotion.gait_design.design_gait`
+#: (small: order 1, coarse samples, few iterations, to keep the chapter fast).
+DESIGNS = {
+    "N4 equal 124": dict(order=1, limit=math.radians(40.0), samples=32, iterations=15, refine=3, steps_per_period=64),
+    "N5 equal 135": dict(order=1, limit=math.radians(60.0), samples=32, iterations=15, refine=3, steps_per_period=64),
+}
+
+
+def designed_gaits(names=tuple(DESIGNS), steps_per_period: int = 256) -> list:
+    r"""One row per snake: the displacement-optimal Fourier gait beside the serpenoid the snake can follow.
+
+    Returns:
+        a list of dicts: ``name``, ``snake``, ``design`` (the
+        :class:`~geomech.locomotion.gait_design.GaitDesign`), ``serpenoid`` (:func:`gait_for`) and, for
+        ``"serpenoid"`` and ``"optimum"``, the net motion per cycle ``net_<kind>`` ``(3,)`` simulated with
+        ``steps_per_period`` steps and the efficiency ``efficiency_<kind>`` (``x`` per cycle over the path
+        length in shape space).
+    """
+    rows = []
+    for name in names:
+        snake = make_snake(name)
+        row = dict(name=name, snake=snake, design=design_gait(snake, **DESIGNS[name]), serpenoid=gait_for(snake))
+        for kind, gait in (("serpenoid", row["serpenoid"]), ("optimum", row["design"].gait)):
+            row[f"net_{kind}"] = snake.simulate(gait, steps_per_period=steps_per_period).net_displacement()
+            row[f"efficiency_{kind}"] = float(row[f"net_{kind}"][0] / path_length(gait))
+        rows.append(row)
+    return rows
+
+
+def design_table(rows) -> str:
+    """The rows of :func:`designed_gaits` as a Markdown table (rounded to 3 decimals)."""
+    out = ["| snake | gait | net $(x, y, \\theta)$ per cycle | $x$ per unit path length |", "|:--|:--|:--|--:|"]
+    for r in rows:
+        serpenoid = "zero-mean serpenoid" if np.all(r["serpenoid"].offset == 0) else "offset serpenoid"
+        for kind, label in (("serpenoid", serpenoid), ("optimum", "optimum (order 1)")):
+            net = ", ".join(f"{_r(v, 3):.3f}" for v in r[f"net_{kind}"])
+            out.append(f"| {r['name']} | {label} | ({net}) | {_r(r[f'efficiency_{kind}'], 3):.3f} |")
+    return "\n".join(out)
+
+
+def curvature_figure(name: str = "N5 equal 135", pairs=((1, 2), (2, 3), (1, 4)), at=(0.0, 0.0, -0.5, -0.5),
+                     limit=math.radians(60.0), n: int = 41, component: int = 0):
+    r"""Components ``F^k_ij`` of the curvature 2-form on the plane of joints 1 and 2 through the shape ``at``.
+
+    One panel per pair ``(i, j)`` (joints numbered from 1): the component, coloured on a
+    symmetric logarithmic scale (it grows like ``1 / distance^2`` near ``D = 0``), and the
+    slice of the singular set (dashed).
+
+    Returns:
+        the Figure; ``fig.data``: ``"grid"`` ``(n, n, N - 1)`` (the shapes), ``"F"`` ``(n, n, 3, N - 1, N - 1)``
+        and ``"at"``.
+    """
+    from matplotlib.colors import SymLogNorm
+
+    from geomech_book.drawing import singular_curves
+
+    plt = pyplot()
+    snake = make_snake(name)
+    at = np.asarray(at, dtype=float)
+    grid = np.broadcast_to(at, (n, n, snake.n_joints)).copy()
+    grid[..., :2] = shape_grid(limit, n, center=at[:2])
+    F = curvature(snake, grid)
+    fig, axes = plt.subplots(1, len(pairs), figsize=(3.4 * len(pairs), 3.4), squeeze=False)
+    norm = SymLogNorm(linthresh=0.1, vmin=-100.0, vmax=100.0)
+    curves = singular_curves(snake, limit, joints=(1, 2), at=at, resolution=81)
+    for ax, (i, j) in zip(axes[0], pairs):
+        mesh = ax.pcolormesh(*np.degrees(grid[..., :2]).transpose(2, 0, 1), F[..., component, i - 1, j - 1],
+                             cmap="RdBu_r", norm=norm, shading="auto")
+        for curve in curves:
+            ax.plot(*np.degrees(curve).T, color="black", ls="--", lw=1.2)
+        ax.set_aspect("equal")
+        ax.set_xlabel(r"$\alpha_1$ (deg)")
+        if ax is axes[0][0]:
+            ax.set_ylabel(r"$\alpha_2$ (deg)")
+        ax.set_title(rf"$F^{{{'x y theta'.split()[component]}}}_{{{i}{j}}}$".replace("theta", r"\theta"), fontsize=10)
+    fig.colorbar(mesh, ax=list(axes[0]), shrink=0.8)
+    fig.data = {"grid": grid, "F": F, "at": at}
+    plt.close(fig)
+    return fig
+
+
+def design_figure(row, periods: int = 3, steps_per_period: int = 256):
+    r"""A designed gait beside the serpenoid: joint angles over a period (left), the snake crawling (right).
+
+    ``row`` is one of :func:`designed_gaits`. Right: the path of the body frame over ``periods``
+    cycles of the optimum and the snake at the start of every cycle (grey) and at the end.
+
+    Returns:
+        the Figure; ``fig.data``: ``"t"``, ``"optimum"`` and ``"serpenoid"`` (joint angles ``(T, N - 1)``),
+        ``"trajectory"`` (the optimum's :class:`~geomech.locomotion.reconstruction.Trajectory`).
+    """
+    plt = pyplot()
+    snake, gait, serpenoid = row["snake"], row["design"].gait, row["serpenoid"]
+    t = np.linspace(0.0, gait.period, 241)
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(10.0, 4.0))
+    for j in range(snake.n_joints):
+        ax.plot(t, np.degrees(gait.alpha(t)[:, j]), color=_COLORS[j % 5], lw=1.8, label=rf"$\alpha_{j + 1}$ optimum")
+        ax.plot(t, np.degrees(serpenoid.alpha(t)[:, j]), color=_COLORS[j % 5], lw=1.0, ls="--")
+    ax.set_xlabel("$t$ (s)")
+    ax.set_ylabel("joint angle (deg)  (dashed: serpenoid)")
+    ax.grid(True, lw=0.4, alpha=0.5)
+    ax.legend(fontsize=7, ncol=2, loc="upper right")
+    tr = snake.simulate(gait, periods=periods, steps_per_period=steps_per_period)
+    segments = []
+    for i in list(range(0, periods * steps_per_period, steps_per_period)) + [-1]:
+        SnakeArtist(bx, snake, frames=(), axles=False, lw=2.5, link_alpha=1.0, zorder=3,
+                    color="0.7" if i >= 0 else None).update(tr.alpha[i], tr.g[i])
+        segments.append(link_segments(snake, tr.alpha[i], tr.g[i]).reshape(-1, 2))
+    bx.plot(tr.x, tr.y, color="black", lw=1.0, zorder=5)
+    _fit_limits(bx, np.concatenate([np.column_stack([tr.x, tr.y]), *segments]))
+    bx.set_aspect("equal")
+    bx.grid(True, lw=0.4, alpha=0.4)
+    bx.set_title(f"{row['name']}, optimum, {periods} cycles", fontsize=9)
+    fig.tight_layout()
+    fig.data = {"t": t, "optimum": gait.alpha(t), "serpenoid": serpenoid.alpha(t), "trajectory": tr}
     plt.close(fig)
     return fig
