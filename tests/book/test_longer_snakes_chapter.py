@@ -151,6 +151,11 @@ def test_designed_gaits_are_better_than_their_start_and_simulated(designs):
     assert four["net_optimum"][0] > 5 * four["net_serpenoid"][0]  # the offset serpenoid is slow
     table = figures.design_table(designs)
     assert table.count("\n") == 2 * len(designs) + 1 and "| N4 equal 124 | offset serpenoid |" in table
+    # optimizer results (and the serpenoids beside them) to 3 significant digits, tiny values as 0.00
+    assert "| N5 equal 135 | zero-mean serpenoid | (5.01, 0.00, 0.00) | 1.08 |" in table
+    x = designs[0]["net_optimum"][0]
+    assert f"| N4 equal 124 | optimum (order 1) | ({figures._significant(x)}, " in table
+    assert figures._significant(7.30043) == "7.30" and figures._significant(0.011679) == "0.0117"
 
 
 def test_design_figure_draws_the_optimum_and_its_motion(designs):

@@ -435,14 +435,23 @@ def designed_gaits(names=tuple(DESIGNS), steps_per_period: int = 256) -> list:
     return rows
 
 
+def _significant(v, digits: int = 3) -> str:
+    """``v`` with ``digits`` significant digits (``"0.00"`` for values below ``1e-6``), for optimizer results."""
+    return np.format_float_positional(_r(v, 6), precision=digits, unique=False, fractional=False, trim="k")
+
+
 def design_table(rows) -> str:
-    """The rows of :func:`designed_gaits` as a Markdown table (rounded to 3 decimals)."""
+    """The rows of :func:`designed_gaits` as a Markdown table, rounded to 3 significant digits.
+
+    The optimum is the result of an optimizer run, reproducible to a few digits only; the
+    serpenoids' rows are rounded the same way to be read side by side.
+    """
     out = ["| snake | gait | net $(x, y, \\theta)$ per cycle | $x$ per unit path length |", "|:--|:--|:--|--:|"]
     for r in rows:
         serpenoid = "zero-mean serpenoid" if np.all(r["serpenoid"].offset == 0) else "offset serpenoid"
         for kind, label in (("serpenoid", serpenoid), ("optimum", "optimum (order 1)")):
-            net = ", ".join(f"{_r(v, 3):.3f}" for v in r[f"net_{kind}"])
-            out.append(f"| {r['name']} | {label} | ({net}) | {_r(r[f'efficiency_{kind}'], 3):.3f} |")
+            net = ", ".join(_significant(v) for v in r[f"net_{kind}"])
+            out.append(f"| {r['name']} | {label} | ({net}) | {_significant(r[f'efficiency_{kind}'])} |")
     return "\n".join(out)
 
 
