@@ -8,6 +8,7 @@ or a numpy broadcasting error from deep inside. One helper per kind of input:
 * arrays (poses' parameters, twists, points): :func:`as_array`, :func:`check_finite`,
   :func:`broadcast_batch`;
 * group elements: :func:`require_se2`, :func:`require_instance`;
+* locomotion models: :func:`require_snake`, :func:`require_gait`;
 * real scalars: :func:`real_number`, :func:`positive_number`, :func:`tolerance` (``atol``,
   ``rtol``), :func:`step_size` (finite-difference and integration steps);
 * counts: :func:`positive_integer`;
@@ -40,6 +41,8 @@ __all__ = [
     "is_real_number",
     "require_instance",
     "require_se2",
+    "require_snake",
+    "require_gait",
     "real_number",
     "positive_number",
     "tolerance",
@@ -206,6 +209,35 @@ def require_se2(value, name: str, *, where: str = ""):
     from geomech.se2 import SE2  # se2 imports this module
 
     return require_instance(value, SE2, name, where=where)
+
+
+def require_snake(value, name: str = "snake", *, n_joints: int | None = None, connection: bool = True,
+                  where: str = ""):
+    """Return ``value`` if it is a :class:`~geomech.locomotion.snake.KinematicSnake` with ``n_joints``
+    joints (``None``: any) and, if ``connection``, a local connection (exactly three wheels)."""
+    from geomech.locomotion.snake import KinematicSnake  # the snake imports this module
+
+    require_instance(value, KinematicSnake, name, where=where)
+    if n_joints is not None and value.n_joints != n_joints:
+        raise ValueError(f"{_prefix(where)}argument '{name}' has {value.n_joints} joints; this needs a "
+                         f"{n_joints + 1}-link snake ({n_joints} joints)")
+    if connection and not value.has_connection:
+        raise ValueError(f"{_prefix(where)}argument '{name}' has no local connection (it needs exactly three wheels)")
+    return value
+
+
+def require_gait(value, name: str = "gait", *, n_shape: int | None = None, periodic: bool = False,
+                 where: str = ""):
+    """Return ``value`` if it is a :class:`~geomech.locomotion.gaits.Gait` with ``n_shape`` shape
+    variables (``None``: any) and, if ``periodic``, a period (a closed loop in shape space)."""
+    from geomech.locomotion.gaits import Gait  # the gaits import this module
+
+    require_instance(value, Gait, name, where=where)
+    if n_shape is not None and value.n_shape != n_shape:
+        raise ValueError(f"{_prefix(where)}argument '{name}' must have {n_shape} shape variables, got {value.n_shape}")
+    if periodic and value.period is None:
+        raise ValueError(f"{_prefix(where)}argument '{name}' ({value.name}) must be periodic (a closed loop in shape space)")
+    return value
 
 
 def _float_or_nan(value) -> float:

@@ -226,7 +226,7 @@ def test_gait_points_and_curve():
         connection_fields.gait_points(geomech.FunctionGait(lambda t: np.stack([t, t], -1), lambda t: np.ones(t.shape + (2,)), 2))
     with pytest.raises(ValueError, match="'n' must be an integer >= 2"):
         connection_fields.gait_points(g, 1)
-    with pytest.raises(TypeError, match="'gait' must be a geomech Gait"):
+    with pytest.raises(TypeError, match="'gait' must be a Gait, got str"):
         connection_fields.gait_curve("gait")
 
 

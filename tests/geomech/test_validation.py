@@ -25,7 +25,9 @@ from geomech.validation import (
     real_number,
     require_callable,
     require_instance,
+    require_gait,
     require_se2,
+    require_snake,
     step_size,
     tolerance,
 )
@@ -98,6 +100,38 @@ def test_require_instance_and_require_se2():
         require_instance("1", int, "x")
     with pytest.raises(TypeError, match=r"argument 'x' must be a float, got str"):
         require_instance("1", float, "x")
+
+
+# ------------------------------------------------------------------ locomotion models
+def test_require_snake():
+    import geomech
+
+    paper, four = geomech.KinematicSnake.paper(), geomech.KinematicSnake([1.0, 1.0, 1.0, 1.0], wheels=(1, 2, 4))
+    assert require_snake(paper, where="f") is paper and require_snake(four, where="f") is four
+    assert require_snake(paper, n_joints=2, where="f") is paper
+    with pytest.raises(TypeError, match=r"f: argument 'snake' must be a KinematicSnake, got SE2"):
+        require_snake(SE2.identity(), where="f")
+    with pytest.raises(ValueError, match=r"f: argument 'snake' has 3 joints; this needs a 3-link snake \(2 joints\)"):
+        require_snake(four, n_joints=2, where="f")
+    two_wheels = geomech.KinematicSnake([1.0, 1.0, 1.0], wheels=(1, 3))
+    assert require_snake(two_wheels, connection=False, where="f") is two_wheels
+    with pytest.raises(ValueError, match=r"f: argument 'snake' has no local connection \(it needs exactly three wheels\)"):
+        require_snake(two_wheels, where="f")
+
+
+def test_require_gait():
+    import geomech
+
+    gait = geomech.paper_gait()
+    open_gait = geomech.FunctionGait(lambda t: np.stack([t, t], -1), lambda t: np.ones(t.shape + (2,)), 2)
+    assert require_gait(gait, n_shape=2, periodic=True, where="f") is gait
+    assert require_gait(open_gait, n_shape=2, where="f") is open_gait
+    with pytest.raises(TypeError, match=r"f: argument 'gait' must be a Gait, got list"):
+        require_gait([0.1, 0.2], where="f")
+    with pytest.raises(ValueError, match=r"f: argument 'gait' must have 3 shape variables, got 2"):
+        require_gait(gait, n_shape=3, where="f")
+    with pytest.raises(ValueError, match=r"f: argument 'gait' \(.*\) must be periodic"):
+        require_gait(open_gait, periodic=True, where="f")
 
 
 # -------------------------------------------------------------------- real scalars

@@ -61,7 +61,7 @@ import math
 import numpy as np
 
 from geomech.validation import (as_array, is_real_number, positive_integer, positive_number, require_callable,
-                               require_instance)
+                               require_gait, require_snake)
 from geomech.locomotion.body_frames import connection_in_frame, frame_velocity
 from geomech.locomotion.gaits import Gait
 from geomech.se2 import bracket
@@ -120,30 +120,6 @@ def component_index(component) -> int:
     raise ValueError(
         f"argument 'component' must be one of {COMPONENTS} (or 0, 1, 2), got {component!r}"
     )
-
-
-def _check_snake(snake, where: str, any_joints: bool = False) -> KinematicSnake:
-    """A snake with a local connection; with two joints (a plane of shapes) unless ``any_joints``."""
-    require_instance(snake, KinematicSnake, "snake", where=where)
-    if snake.n_joints != 2 and not any_joints:
-        raise ValueError(
-            f"{where}: argument 'snake' has {snake.n_joints} joints; connection vector fields on a "
-            "plane of shapes need a three-link snake (two joints)"
-        )
-    if not snake.has_connection:
-        raise ValueError(f"{where}: argument 'snake' has no local connection (it needs exactly three wheels)")
-    return snake
-
-
-def _check_gait(gait, where: str, periodic: bool = True, n_shape: int | None = 2) -> Gait:
-    """A ``Gait`` with ``n_shape`` shape variables (``None``: any), periodic if ``periodic``."""
-    if not isinstance(gait, Gait):
-        raise TypeError(f"{where}: argument 'gait' must be a geomech Gait, got {type(gait).__name__}")
-    if n_shape is not None and gait.n_shape != n_shape:
-        raise ValueError(f"{where}: argument 'gait' must have {n_shape} shape variables, got {gait.n_shape}")
-    if periodic and gait.period is None:
-        raise ValueError(f"{where}: argument 'gait' ({gait.name}) must be periodic (a closed loop in shape space)")
-    return gait
 
 
 def _difference_step(step, where: str, smallest: float) -> float:
@@ -219,7 +195,7 @@ def connection_field(snake: KinematicSnake, alpha, component, frame=None) -> np.
         ``(..., n)``: ``(A_k1, ..., A_kn)`` at every shape.
     """
     where = "connection_field"
-    _check_snake(snake, where, any_joints=True)
+    require_snake(snake, where=where)
     k = component_index(component)
     return _connection(snake, _shapes(alpha, where, snake.n_joints), frame, where)[..., k, :]
 
@@ -243,7 +219,7 @@ def connection_jacobian(snake: KinematicSnake, alpha, step: float = DEFAULT_STEP
         ``(..., 3, n, n)``.
     """
     where = "connection_jacobian"
-    _check_snake(snake, where, any_joints=True)
+    require_snake(snake, where=where)
     return _jacobian(snake, _shapes(alpha, where, snake.n_joints), _difference_step(step, where, 1e-5), frame, where)
 
 
@@ -297,7 +273,7 @@ def curvature(snake: KinematicSnake, alpha, step: float = DEFAULT_STEP, frame=No
 
 def _curvature(snake, alpha, step, frame, where, exterior: bool, lie_bracket: bool):
     """``dA`` (if ``exterior``) plus ``[A_i, A_j]`` (if ``lie_bracket``), ``(..., 3, n, n)``."""
-    _check_snake(snake, where, any_joints=True)
+    require_snake(snake, where=where)
     a = _shapes(alpha, where, snake.n_joints)
     out = 0.0
     if exterior:
@@ -338,7 +314,7 @@ def height_functions(snake: KinematicSnake, alpha, step: float = DEFAULT_STEP, f
 
 
 def _plane_component(snake, alpha, step, frame, where, exterior, lie_bracket):
-    _check_snake(snake, where)
+    require_snake(snake, n_joints=2, where=where)
     return _curvature(snake, alpha, step, frame, where, exterior, lie_bracket)[..., :, 0, 1]
 
 
@@ -447,7 +423,7 @@ def gait_points(gait: Gait, n: int = 5, t0: float = 0.0) -> tuple[np.ndarray, np
         (array([0. , 0.5, 1. , 1.5, 2. ]), True)
     """
     where = "gait_points"
-    _check_gait(gait, where, n_shape=None)
+    require_gait(gait, periodic=True, where=where)
     n = positive_integer(n, "n", minimum=2, where=where)
     if not is_real_number(t0) or not math.isfinite(t0):
         raise ValueError(f"{where}: argument 't0' must be a finite number, got {t0!r}")
@@ -458,7 +434,7 @@ def gait_points(gait: Gait, n: int = 5, t0: float = 0.0) -> tuple[np.ndarray, np
 def gait_curve(gait: Gait, samples: int = 256, t0: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
     """``samples + 1`` points of one period of the gait, closed (first = last shape): ``(t, alpha)``."""
     where = "gait_curve"
-    _check_gait(gait, where, n_shape=None)
+    require_gait(gait, periodic=True, where=where)
     if not is_real_number(t0) or not math.isfinite(t0):
         raise ValueError(f"{where}: argument 't0' must be a finite number, got {t0!r}")
     samples = positive_integer(samples, "samples", minimum=3, where=where)
@@ -480,7 +456,7 @@ def signed_area(gait: Gait, samples: int = 2048) -> float:
         True
     """
     where = "signed_area"
-    _check_gait(gait, where)
+    require_gait(gait, n_shape=2, periodic=True, where=where)
     samples = positive_integer(samples, "samples", minimum=3, where=where)
     t = gait.period * np.arange(samples) / samples
     a, ad = gait.alpha(t), gait.alpha_dot(t)
@@ -504,7 +480,7 @@ def winding_numbers(gait: Gait, points, samples: int = 2048) -> np.ndarray:
         array([-1,  0])
     """
     where = "winding_numbers"
-    _check_gait(gait, where)
+    require_gait(gait, n_shape=2, periodic=True, where=where)
     p = as_array(points, "points", (2,), where=where)
     samples = positive_integer(samples, "samples", minimum=3, where=where)
     t = gait.period * np.arange(samples + 1) / samples
@@ -564,7 +540,7 @@ def enclosed_integral(f, gait: Gait, center=None, n_t: int = 256, n_r: int = 32)
     where = "enclosed_integral"
     if not callable(f):
         raise TypeError(f"{where}: argument 'f' must be a callable of shapes (..., 2)")
-    _check_gait(gait, where)
+    require_gait(gait, n_shape=2, periodic=True, where=where)
     n_t = positive_integer(n_t, "n_t", minimum=8, where=where)
     n_r = positive_integer(n_r, "n_r", minimum=2, where=where)
     if center is None:
@@ -593,7 +569,7 @@ def distance_to_singular_set(snake: KinematicSnake, alpha, step: float = 1e-6) -
         ``(...)`` in radians.
     """
     where = "distance_to_singular_set"
-    _check_snake(snake, where, any_joints=True)
+    require_snake(snake, where=where)
     a = _shapes(alpha, where, snake.n_joints)
     h = _difference_step(step, where, smallest=1e-9)
     D = snake.constraint_determinant(a)
@@ -638,8 +614,8 @@ def field_alignment(snake: KinematicSnake, gait: Gait, t, component) -> dict:
         is zero).
     """
     where = "field_alignment"
-    _check_snake(snake, where)
-    _check_gait(gait, where, periodic=False)
+    require_snake(snake, n_joints=2, where=where)
+    require_gait(gait, n_shape=2, where=where)
     tt = as_array(t, "t", where=where)
     a, ad = gait.alpha(tt), gait.alpha_dot(tt)
     F = connection_field(snake, a, component)
@@ -753,8 +729,8 @@ def excised_height_integrals(snake: KinematicSnake, gait: Gait, bands, n_t: int 
         ``(B, 3)``.
     """
     where = "excised_height_integrals"
-    _check_snake(snake, where)
-    _check_gait(gait, where)
+    require_snake(snake, n_joints=2, where=where)
+    require_gait(gait, n_shape=2, periodic=True, where=where)
     b = as_array(bands, "bands", where=where).reshape(-1)
     if b.size == 0 or np.any(b <= 0):
         raise ValueError(f"{where}: argument 'bands' must hold positive half-widths, got {b.tolist()}")
@@ -832,8 +808,8 @@ def stokes_comparison(
         False
     """
     where = "stokes_comparison"
-    _check_snake(snake, where)
-    _check_gait(gait, where)
+    require_snake(snake, n_joints=2, where=where)
+    require_gait(gait, n_shape=2, periodic=True, where=where)
     steps_per_period = positive_integer(steps_per_period, "steps_per_period", minimum=8, where=where)
     tr = snake.simulate(gait, periods=1, steps_per_period=steps_per_period)
     line, mag = line_integrals(tr, frame), magnus_second_order(tr, frame)

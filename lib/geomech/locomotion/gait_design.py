@@ -13,7 +13,7 @@ import math
 
 import numpy as np
 
-from geomech.validation import positive_integer, positive_number, tolerance
+from geomech.validation import positive_integer, positive_number, require_gait, require_snake, tolerance
 from geomech.locomotion import connection_fields
 from geomech.locomotion.gaits import FourierGait, Gait
 from geomech.locomotion.snake import KinematicSnake
@@ -25,7 +25,7 @@ OBJECTIVES = ("displacement", "efficiency")
 
 
 def _check(snake, gait, objective, component, where: str, name: str = "gait") -> int:
-    connection_fields._check_snake(snake, where, any_joints=True)
+    require_snake(snake, where=where)
     if not isinstance(gait, FourierGait) or gait.n_shape != snake.n_joints:
         raise TypeError(f"{where}: argument '{name}' must be a FourierGait of {snake.n_joints} joint angles (the "
                         f"snake's), got {gait!r:.60}")
@@ -55,7 +55,7 @@ def path_length(gait: Gait, samples: int = 256) -> float:
         >>> round(path_length(geomech.EllipseGait([0.3, -0.3], [0.2, 0.2])), 12)   # 2 pi r
         1.256637061436
     """
-    connection_fields._check_gait(gait, "path_length", n_shape=None)
+    require_gait(gait, periodic=True, where="path_length")
     m = positive_integer(samples, "samples", minimum=3, where="path_length")
     speed = np.linalg.norm(gait.alpha_dot(gait.period * np.arange(m) / m), axis=-1)
     return float(speed.mean() * gait.period)
@@ -230,7 +230,7 @@ def design_gait(snake: KinematicSnake, objective: str = "displacement", order: i
     limit, margin = positive_number(limit, "limit", where=where), tolerance(margin, "margin", where=where)
     if limit >= math.pi:
         raise ValueError(f"{where}: argument 'limit' must be below pi (links folding onto each other), got {limit!r}")
-    connection_fields._check_snake(snake, where, any_joints=True)
+    require_snake(snake, where=where)
     gait0 = default_start(snake.n_joints, limit) if initial is None else initial
     k = _check(snake, gait0, objective, component, where, "initial")
     if gait0.n_harmonics > order:
