@@ -4,21 +4,24 @@ For every record of :mod:`geomech_book.paper` (the printed form, transcribed as 
 derivation by :mod:`geomech.symbolic`), :func:`check` decides whether the two agree, entry by
 entry of the difference ``d = printed - derived``:
 
-1. **expanded**: sines and cosines of sums are expanded (``expand_trig``), then products; a
-   difference that is now 0 is equal, **decided by simplification** (method ``"simplify"``);
-2. **by numbers**: otherwise both sides are evaluated with :data:`DIGITS`-digit arithmetic
-   (mpmath) at :data:`N_POINTS` random points (seeded, so the verdict is reproducible; positive
-   symbols drawn positive). A point where ``|printed - derived| >`` :data:`TOLERANCE` ``* (1 +
-   |printed| + |derived|)``, or where one side is finite and the other is not, proves that they
-   differ (the tolerance is far above the rounding of the evaluation, about ``10**-DIGITS``
-   relative): the entry differs, **decided by numeric evaluation**;
-3. **proven**: an entry that agrees at every point is equal only if it is proven so, **decided
-   by simplification**: ``d`` is put over one denominator and its numerator, a polynomial in the
-   sines and cosines of the remaining arguments ``a`` and in everything else, is divided by
-   ``sin(a)**2 + cos(a)**2 - 1`` for each ``a``; a remainder 0 proves ``d = 0`` wherever ``d``
-   is defined. A nonzero remainder proves nothing (two arguments may be related, as ``theta``
-   and ``theta/2`` are), so ``sympy.simplify`` is tried (on at most ``MAX_OPS_FOR_SIMPLIFY``
-   operations). An entry neither proves equal is recorded as equal, decided by numeric
+1. **expanded**: sines and cosines of sums are expanded (``expand_trig``), then products; ``d``
+   is put over one denominator and its numerator, a polynomial in the sines and cosines of the
+   remaining arguments ``a`` and in everything else, is reduced modulo ``sin(a)**2 + cos(a)**2 =
+   1`` for each ``a`` (every ``sin(a)**n``, ``n >= 2``, becomes ``sin(a)**(n % 2) * (1 -
+   cos(a)**2)**(n // 2)``: the remainder of the division by ``sin(a)**2 + cos(a)**2 - 1``). A
+   difference that is now 0 is proven 0 wherever it is defined: equal, **decided by
+   simplification** (method ``"simplify"``). A nonzero remainder proves nothing (two arguments
+   may be related, as ``theta`` and ``theta/2`` are);
+2. **by numbers**: the entries left open are evaluated, both sides, with :data:`DIGITS`-digit
+   arithmetic (mpmath) at :data:`N_POINTS` random points (seeded, so the verdict is
+   reproducible; positive symbols drawn positive; one compiled function per comparison). A point
+   where ``|printed - derived| >`` :data:`TOLERANCE` ``* (1 + |printed| + |derived|)``, or where
+   one side is finite and the other is not, proves that they differ (the tolerance is far above
+   the rounding of the evaluation, about ``10**-DIGITS`` relative): the entry differs, **decided
+   by numeric evaluation**;
+3. **proven**: an open entry that agrees at every point is equal only if it is proven so:
+   ``sympy.simplify`` is tried (on at most ``MAX_OPS_FOR_SIMPLIFY`` operations), **decided by
+   simplification**. An entry it does not prove equal is recorded as equal, decided by numeric
    evaluation: equal at random points is only *probable*; no registered record is decided so
    (``tests/paper`` checks that every equality is proven);
 4. a shape mismatch (a matrix where a vector is meant) is **decided by shape**;
@@ -142,46 +145,57 @@ def _entry_name(i: int, j: int, shape: tuple, blocks: Sequence[str]) -> str:
     return f"entry ({i + 1}, {j + 1})"
 
 
-def _exactly_zero(d: sp.Expr) -> bool:
-    """Step 3: the expanded ``d`` reduces to 0 modulo ``sin**2 + cos**2 = 1``, or simplifies to 0."""
-    num = sp.expand(sp.fraction(sp.together(d))[0])
+def _numerator(d: sp.Expr) -> sp.Expr:
+    """The expanded numerator of the expanded ``d`` (``d`` itself if it has no symbolic denominator)."""
+    if any(p.exp.is_negative for p in d.atoms(sp.Pow)):
+        return sp.expand(sp.fraction(sp.together(d))[0])
+    return d
+
+
+def _pythagorean_reduction(num: sp.Expr) -> sp.Expr:
+    """Step 1's reduction: ``num`` modulo ``sin(a)**2 + cos(a)**2 - 1`` for each argument ``a``.
+
+    Every ``sin(a)**n``, ``n >= 2``, becomes ``sin(a)**(n % 2) * (1 - cos(a)**2)**(n // 2)``, which
+    for a polynomial in ``sin(a)`` is its remainder on division by ``sin(a)**2 + cos(a)**2 - 1``;
+    each replacement is an identity, so a result 0 proves ``num = 0``.
+    """
     arguments = {f.args[0] for f in num.atoms(sp.sin, sp.cos) if f.args[0].free_symbols}
     for a in sorted(arguments, key=sp.default_sort_key):
         if num == 0:
             break
-        try:
-            num = sp.expand(sp.rem(num, sp.sin(a) ** 2 + sp.cos(a) ** 2 - 1, sp.sin(a)))
-        except sp.PolynomialError:  # an argument inside another one's: leave it to simplify
-            continue
-    return num == 0 or (sp.count_ops(d) <= MAX_OPS_FOR_SIMPLIFY and sp.simplify(d) == 0)
+        s, c = sp.sin(a), sp.cos(a)
+        num = sp.expand(num.replace(
+            lambda e: e.is_Pow and e.base == s and e.exp.is_Integer and e.exp >= 2,
+            lambda e: s ** (e.exp % 2) * (1 - c ** 2) ** (e.exp // 2)))
+    return num
 
 
-def _numerically_equal(a: sp.Expr, b: sp.Expr, seed: int) -> bool:
-    """Step 2: ``a`` and ``b`` agree at :data:`N_POINTS` seeded random points, to :data:`DIGITS` digits."""
-    syms = sorted(a.free_symbols | b.free_symbols, key=lambda s: s.name)
-    fa, fb = (sp.lambdify(syms, e, "mpmath") for e in (a, b))
+def _simplifies_to_zero(d: sp.Expr) -> bool:
+    """Step 3: ``sympy.simplify`` proves ``d = 0`` (on at most :data:`MAX_OPS_FOR_SIMPLIFY` operations)."""
+    return sp.count_ops(d) <= MAX_OPS_FOR_SIMPLIFY and sp.simplify(d) == 0
+
+
+def _numerically_different(pairs: Sequence[tuple], seed: int) -> list:
+    """Step 2, for several entries at once: for each pair ``(a, b)``, whether the two differ at one
+    of :data:`N_POINTS` seeded random points, evaluated to :data:`DIGITS` digits."""
+    if not pairs:
+        return []
+    syms = sorted(set().union(*(a.free_symbols | b.free_symbols for a, b in pairs)), key=lambda s: s.name)
+    values = sp.lambdify(syms, [e for pair in pairs for e in pair], "mpmath")  # one function for all
     rng = np.random.default_rng(seed)
+    different = [False] * len(pairs)
     with mpmath.workdps(DIGITS):
         for _ in range(N_POINTS):
             draws = rng.uniform(-2.0, 2.0, len(syms))
             point = [mpmath.mpf(abs(p) if s.is_nonnegative else p) for s, p in zip(syms, draws)]
-            va, vb = mpmath.mpmathify(fa(*point)), mpmath.mpmathify(fb(*point))
-            finite = mpmath.isfinite(va), mpmath.isfinite(vb)
-            if finite[0] != finite[1]:
-                return False  # defined on one side only: they differ here
-            if all(finite) and abs(va - vb) > TOLERANCE * (1 + abs(va) + abs(vb)):
-                return False
-    return True
-
-
-def _entry_verdict(a: sp.Expr, b: sp.Expr, seed: int) -> tuple:
-    """``(equal, method)`` of one entry, by steps 1-3 of the module docstring."""
-    d = sp.expand(sp.expand_trig(a - b))
-    if d == 0:
-        return True, "simplify"
-    if not _numerically_equal(a, b, seed):
-        return False, "numeric"
-    return True, ("simplify" if _exactly_zero(d) else "numeric")
+            both = [mpmath.mpmathify(v) for v in values(*point)]
+            for k, (va, vb) in enumerate(zip(both[::2], both[1::2])):
+                finite = mpmath.isfinite(va), mpmath.isfinite(vb)
+                if finite[0] != finite[1]:
+                    different[k] = True  # defined on one side only: they differ here
+                elif all(finite) and abs(va - vb) > TOLERANCE * (1 + abs(va) + abs(vb)):
+                    different[k] = True
+    return different
 
 
 def compare(printed, derived, *, blocks: Sequence[str] = (), seed: int = SEED) -> tuple:
@@ -206,16 +220,21 @@ def compare(printed, derived, *, blocks: Sequence[str] = (), seed: int = SEED) -
     b = _to_matrix(derived, "derived")
     if a.shape != b.shape:
         return False, "shape", (f"shape {a.shape[0]}x{a.shape[1]} against {b.shape[0]}x{b.shape[1]}",)
-    method = "simplify"
-    differences = []
+    open_entries = []  # (i, j, printed entry, derived entry, expanded difference): not decided by step 1
     for i in range(a.rows):
         for j in range(a.cols):
-            seed_ij = seed + 7919 * i + 104729 * j
-            equal, how = _entry_verdict(sp.sympify(a[i, j]), sp.sympify(b[i, j]), seed_ij)
-            if how == "numeric":
-                method = "numeric"
-            if not equal:
-                differences.append(_entry_name(i, j, a.shape, blocks))
+            ea, eb = sp.sympify(a[i, j]), sp.sympify(b[i, j])
+            d = sp.expand(sp.expand_trig(ea - eb))
+            if d != 0 and _pythagorean_reduction(_numerator(d)) != 0:
+                open_entries.append((i, j, ea, eb, d))
+    different = _numerically_different([(ea, eb) for _, _, ea, eb, _ in open_entries], seed)
+    method = "simplify"
+    differences = []
+    for (i, j, _, _, d), differs in zip(open_entries, different):
+        if differs:
+            differences.append(_entry_name(i, j, a.shape, blocks))
+        if differs or not _simplifies_to_zero(d):
+            method = "numeric"
     return not differences, method, tuple(differences)
 
 

@@ -39,7 +39,7 @@ from geomech_book.paper.derivations import (
     exp_t as _exp_t,
     exp_series_coefficients as _exp_series_coefficients,
     first_order_rates_at_identity as _first_order_rates_at_identity,
-    simplify as _simp,
+    Unsimplified as _raw,
 )
 
 __all__ = ["NUMBERS"]
@@ -152,7 +152,7 @@ _add(
             [0, 0, 0],
         ]),
     ),
-    lambda: sp.Matrix.hstack(_g_inv(), _simp(symbolic.hat(xi_s) * _g())),
+    lambda: _raw(sp.Matrix.hstack(_g_inv(), symbolic.hat(xi_s) * _g())),
     blocks=("g⁻¹", "ξ̂ˢ g"),
     typographic_fixes=(_FIX_TT, _FIX_ZC, r"$\xi^s$ in entry (2,3) read as $\xi_2^s$"),
     error_kind="missing term",
@@ -212,7 +212,7 @@ _add(
             [0, 0, 0],
         ]),
     ),
-    lambda: sp.Matrix.hstack(_g(), _simp(symbolic.hat(xi_b) * _g_inv())),
+    lambda: _raw(sp.Matrix.hstack(_g(), symbolic.hat(xi_b) * _g_inv())),
     blocks=("g", "ξ̂ᵇ g⁻¹"),
     error_kind="sign error",
     explanation=(

@@ -23,7 +23,7 @@ from geomech_book.paper.derivations import (
     homogeneous_pose as _homogeneous_pose,
     hg as _hg,
     gh as _gh,
-    simplify as _simp,
+    Unsimplified as _raw,
 )
 
 __all__ = ["NUMBERS", "H_PRINTED", "FIX_THETA_BETA"]
@@ -94,7 +94,7 @@ _add(
     # as printed: g times a 3x2 array with a stray empty-set entry (the left side, rows of 2, 3
     # and 1 entries, is no matrix at all and is not transcribed)
     _mul(_G_PRINTED, _M([[_VARNOTHING, p_bx], [0, p_by], [0, 1]])),
-    lambda: _col(*(_simp(_g() * symbolic.se2_matrix(p_bx, p_by, 0))[:2, 2]), 1),
+    lambda: _raw(sp.Matrix([*(_g() * symbolic.se2_matrix(p_bx, p_by, 0))[:2, 2], 1])),
     error_kind="garbled",
     explanation=(
         "As printed, (18) is not a matrix equation: its left side has rows of 2, 3 and 1 entries, "
@@ -108,7 +108,7 @@ _add(
     "(19)", "2.4", "a body point mapped to world coordinates (direct kinematics)",
     _mul(_G_PRINTED, _col(p_bx, p_by, 1)),
     # the point as a frame at p^b with no rotation, composed with g: its origin, in the world
-    lambda: _col(*(_simp(_g() * symbolic.se2_matrix(p_bx, p_by, 0))[:2, 2]), 1),
+    lambda: _raw(sp.Matrix([*(_g() * symbolic.se2_matrix(p_bx, p_by, 0))[:2, 2], 1])),
     lhs_latex=r"\begin{bmatrix} p_x \\ p_y \\ 1 \end{bmatrix}",
 )
 _add(
@@ -124,7 +124,7 @@ _add(
 _add(
     "(21)", "2.4", "g ∘ g⁻¹ is the unit element",
     _M(sp.eye(3)),
-    lambda: symbolic.compose(symbolic.se2_matrix(x1, y1, theta), symbolic.inverse(symbolic.se2_matrix(x1, y1, theta))),
+    lambda: _raw(symbolic.se2_matrix(x1, y1, theta) * symbolic.inverse(symbolic.se2_matrix(x1, y1, theta))),
     lhs_latex=r"g \circ g^{-1}",
 )
 

@@ -74,6 +74,7 @@ from geomech_book.paper.derivations import (
     exp_series_coefficients as _exp_series_coefficients,
     first_order_rates_at_identity as _first_order_rates_at_identity,
     simplify as _simp,
+    Unsimplified as _raw,
 )
 from geomech_book.paper.se2 import FIX_THETA_BETA, H_PRINTED  # the printed h of eq. (11)
 
@@ -171,7 +172,7 @@ _add(
 _add(
     "(56)", "2.9", "(h g) g⁻¹ = h",
     H_PRINTED,
-    lambda: symbolic.compose(_hg(), _g_inv()),
+    lambda: _raw(_hg() * _g_inv()),
     lhs_latex=r"(h g) g^{-1}",
 )
 _G_DOT_PRINTED = _M([
@@ -279,14 +280,14 @@ _add(
 _add(
     "(66)", "2.9", "the claim (T_gL_g⁻¹)⁻¹ = T_eL_g",
     sp.Eq(sp.Inverse(_sym(r"T_g L_{g^{-1}}")), _sym(r"T_e L_g"), evaluate=False),
-    lambda: [Claim(r"(T_g L_{g^{-1}})^{-1}", _simp(_TgLginv().inv()), r"T_e L_g", _TeLg())],
+    lambda: [Claim(r"(T_g L_{g^{-1}})^{-1}", _raw(_TgLginv().inv()), r"T_e L_g", _TeLg())],
     kind="claim",
 )
 _add(
     "(70)", "2.9", "the claim (g h)˙ = ġ [g⁻¹(g h)] for matrices",
     sp.Eq(_sym(r"(\dot{gh})"), sp.MatMul(_sym(r"\dot{g}"), _sym(r"g^{-1}(g h)")), evaluate=False),
     lambda: [Claim(r"\frac{d}{dt}(g h)", _gh_matrix_velocity(),
-                   r"\dot g\, [g^{-1}(g h)]", _simp(_g_dot_matrix() * _simp(_g_inv() * _gh())))],
+                   r"\dot g\, [g^{-1}(g h)]", _raw(_g_dot_matrix() * _simp(_g_inv() * _gh())))],
     kind="claim",
 )
 _add(
@@ -403,7 +404,7 @@ _add(
 _add(
     "(81)", "2.9", "the claim (T_gR_g⁻¹)⁻¹ = T_eR_g (also eq. (86))",
     sp.Eq(sp.Inverse(_sym(r"T_g R_{g^{-1}}")), _sym(r"T_e R_g"), evaluate=False),
-    lambda: [Claim(r"(T_g R_{g^{-1}})^{-1}", _simp(_TgRginv().inv()), r"T_e R_g", _TeRg())],
+    lambda: [Claim(r"(T_g R_{g^{-1}})^{-1}", _raw(_TgRginv().inv()), r"T_e R_g", _TeRg())],
     kind="claim",
 )
 
@@ -434,14 +435,14 @@ _add(
     "(87)", "2.10", "the claim Ad_g = (T_gR_g⁻¹)(T_eL_g)",
     sp.Eq(_sym(r"\mathrm{Ad}_g"), sp.MatMul(_sym(r"T_g R_{g^{-1}}"), _sym(r"T_e L_g")), evaluate=False),
     lambda: [Claim(r"\mathrm{Ad}_g\ (\widehat{\mathrm{Ad}_g \xi} = g \hat\xi g^{-1})", _Ad(),
-                   r"(T_g R_{g^{-1}})(T_e L_g)", _simp(_TgRginv() * _TeLg()))],
+                   r"(T_g R_{g^{-1}})(T_e L_g)", _raw(_TgRginv() * _TeLg()))],
     kind="claim",
 )
 _add(
     "(88)", "2.10", "the claim Ad_g⁻¹ = (T_gL_g⁻¹)(T_eR_g)",
     sp.Eq(sp.Inverse(_sym(r"\mathrm{Ad}_g")), sp.MatMul(_sym(r"T_g L_{g^{-1}}"), _sym(r"T_e R_g")), evaluate=False),
     lambda: [Claim(r"\mathrm{Ad}_g^{-1} = \mathrm{Ad}_{g^{-1}}", _Ad_inv(),
-                   r"(T_g L_{g^{-1}})(T_e R_g)", _simp(_TgLginv() * _TeRg()))],
+                   r"(T_g L_{g^{-1}})(T_e R_g)", _raw(_TgLginv() * _TeRg()))],
     kind="claim",
 )
 _FIX_Z91 = r"garbled symbols $z_2^b$, $z_3^s$ read as $\xi_2^b$, $\xi_3^s$"
@@ -497,7 +498,7 @@ _add(
     "(95) braces", "2.10", "the labels printed on the braces of (95)",
     sp.Eq(_sym(r"T_e L_g"), sp.MatMul(sp.ImmutableMatrix(_SHEAR_95), sp.ImmutableMatrix(_ROT_95)), evaluate=False),
     lambda: [
-        Claim(r"\overbrace{\textstyle\cdots}^{T_e L_g}\ \text{(both matrices)}", _simp(_SHEAR_95 * _ROT_95),
+        Claim(r"\overbrace{\textstyle\cdots}^{T_e L_g}\ \text{(both matrices)}", _raw(_SHEAR_95 * _ROT_95),
               r"T_e L_g", _TeLg()),
         Claim(r"\underbrace{\textstyle\cdots}_{\dot g}\ \text{(the rotation matrix)}", sp.Matrix(_ROT_95),
               r"\dot g = T_e L_g\, \xi", _TeLg() * sp.Matrix(_XI_COL)),
