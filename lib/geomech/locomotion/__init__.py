@@ -42,12 +42,7 @@ __all__ = [
     "simulate",
     "check_gait",
     "GaitCheck",
-    "Gait",
-    "FourierGait",
-    "EllipseGait",
-    "FunctionGait",
-    "paper_gait",
-    "serpenoid_gait",
+    *gaits.__all__,  # Gait, FourierGait, EllipseGait, FunctionGait, paper_gait, serpenoid_gait
     "shape_to_hatton",
     "shape_from_hatton",
     "connection_to_hatton",
