@@ -63,11 +63,20 @@ def rotation_generator() -> sp.Matrix:
     return g().diff(theta).subs({x: 0, y: 0, theta: 0})
 
 
+_ANGLE = sp.Dummy("angle", real=True)
+
+
+@functools.cache
+def rotation() -> sp.Matrix:
+    """exp(angle * generator) by sympy's matrix exponential, for a real angle (a dummy symbol)."""
+    rot = (_ANGLE * rotation_generator()).exp()
+    return rot.applyfunc(lambda e: sp.simplify(e.rewrite(sp.cos)))
+
+
 @functools.cache
 def homogeneous_pose(px, py, angle) -> sp.Matrix:
     """Translation by (px, py) after the rotation exp(angle * generator): a frame in the plane."""
-    rot = (angle * rotation_generator()).exp()
-    rot = rot.applyfunc(lambda e: sp.simplify(e.rewrite(sp.cos)))
+    rot = rotation().subs(_ANGLE, angle)
     trans = sp.eye(3)
     trans[0, 2], trans[1, 2] = px, py
     return simplify(trans * rot)

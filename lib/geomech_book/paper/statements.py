@@ -30,6 +30,7 @@ from __future__ import annotations
 
 import sympy as sp
 
+from geomech import symbolic
 from geomech_book import paper
 from geomech_book.paper import Claim, PrintedEquation, derivations
 
@@ -136,9 +137,9 @@ def _claims_force_free():
     """A force-free body: centre at (v t, 0), spinning at the constant rate omega."""
     g = sp.Matrix([[sp.cos(_w * _t), -sp.sin(_w * _t), _v * _t],
                    [sp.sin(_w * _t), sp.cos(_w * _t), 0], [0, 0, 1]])
-    g_dot = g.diff(_t)
-    body = sp.simplify(g.inv() * g_dot)
-    spatial = sp.simplify(g_dot * g.inv())
+    g_dot, g_inv = g.diff(_t), symbolic.inverse(g)
+    body = (g_inv * g_dot).applyfunc(sp.expand)
+    spatial = (g_dot * g_inv).applyfunc(sp.expand)
     return [
         Claim(r"\frac{d}{dt}\hat\xi^b\ (\text{centre at } (v t, 0),\ \text{heading } \omega t)",
               sp.simplify(body.diff(_t)), r"0\ \text{(constant } \xi^b)", sp.zeros(3, 3)),

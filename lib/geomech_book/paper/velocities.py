@@ -484,7 +484,8 @@ _XI_COL = _col(xi_x, xi_y, xi_theta)
 _add(
     "(95)", "2.10", "ξˢ = Ad_g ξ as the product of the two printed factors",
     _mul(_SHEAR_95, _ROT_95, _XI_COL),
-    lambda: symbolic.vee(_simp(_g() * symbolic.hat((xi_x, xi_y, xi_theta)) * _g_inv())),
+    # the conjugation g hat(xi) g^-1 of (93), with xi for xi^b
+    lambda: symbolic.vee(_conj_spatial_from_body()).xreplace(dict(zip(xi_b, (xi_x, xi_y, xi_theta)))),
     lhs_latex=r"\xi^s",
 )
 _add(
