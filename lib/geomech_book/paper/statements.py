@@ -162,18 +162,26 @@ _add(
 )
 
 
+def _factored(e: sp.Expr) -> sp.Expr:
+    """``e`` expanded, with ``sin(a)**2 = 1 - cos(a)**2`` for every sine, and factored (exact)."""
+    e = sp.expand(sp.expand_trig(e))
+    for sine in e.atoms(sp.sin):
+        e = sp.expand(e.subs(sine**2, 1 - sp.cos(sine.args[0])**2))
+    return sp.factor(e)
+
+
 def _claims_geodetics():
     """The curvature of the path t -> (x(t), y(t)) of exp(t xi) (paper eqs. (45)-(46))."""
     g = derivations.exp_t()
     px, py = g[0, 2], g[1, 2]
     vx, vy = px.diff(_t), py.diff(_t)
     ax, ay = vx.diff(_t), vy.diff(_t)
-    speed_squared = sp.simplify(sp.expand_trig(vx**2 + vy**2))
-    cross = sp.simplify(sp.expand_trig(vx * ay - vy * ax))
+    speed_squared = _factored(vx**2 + vy**2)
+    cross = _factored(vx * ay - vy * ax)
     return [Claim(r"\dot x \ddot y - \dot y \ddot x\ \text{on } \exp(t\hat\xi)", cross,
                   r"0\ \text{(a straight line)}", sp.Integer(0)),
             Claim(r"\text{curvature}^2 = \frac{(\dot x \ddot y - \dot y \ddot x)^2}{|\dot p|^6}",
-                  sp.simplify(cross**2 / speed_squared**3), "0", sp.Integer(0))]
+                  sp.factor(cross**2 / speed_squared**3), "0", sp.Integer(0))]
 
 
 _add(
