@@ -8,7 +8,7 @@ The package reads like the mathematics it implements, one concept a module:
 * :mod:`geomech.velocities`: lifted actions, body and spatial velocities, the transport of a
   moving body by the left and right actions, the velocity field of a rigid motion and its
   instantaneous centre;
-* :mod:`geomech.integrators`: Lie-group integrators (Lie-Euler, RKMK4) for ``g_dot = g xi``;
+* :mod:`geomech.integrators`: Lie-group integrators (Lie-Euler, RKMK4, Magnus) for ``g_dot = g xi``;
 * :mod:`geomech.locomotion`: the kinematic snake (frames, Jacobians, Pfaffian constraints,
   the local connection), gaits, the reconstruction of motion, connection vector fields and
   height functions, a gait check, and the Hatton-Choset convention converters;

@@ -1,4 +1,4 @@
-r"""Lie-group integrators for ``g_dot = g hat(xi(t))`` on SE(2): Lie-Euler and RKMK4.
+r"""Lie-group integrators for ``g_dot = g hat(xi(t))`` on SE(2): Lie-Euler, RKMK4 and Magnus.
 
 The reconstruction equation of a principally kinematic system (paper eq. (37) with
 ``xi = A(alpha) alpha_dot``, eq. (119)) gives the body velocity as a known function of time
@@ -12,6 +12,13 @@ exp(J_r(Omega) dOmega)``; Munthe-Kaas' ``dexp^-1_{-Omega}``, ``[., .]`` the brac
 algebra ODE with the exact closed form :func:`geomech.se2.right_jacobian_inverse`, mapped back
 by the exact ``SE2.exp`` at each step, is the Runge-Kutta-Munthe-Kaas method RKMK4, of order
 4; every iterate stays exactly in SE(2).
+
+Because ``xi`` does not depend on ``g``, the increment of a step is also a plain integral
+formula in the samples of ``xi``, with no ``J_r^-1`` to evaluate: the Magnus expansion
+(Picard iteration of the equation above), truncated and its integrals replaced by
+Gauss-Legendre quadrature, gives :func:`magnus4_increments` (two nodes, order 4) and
+:func:`magnus6_increments` (three nodes, order 6), which :func:`geomech.locomotion.reconstruction.simulate`
+uses.
 
 The first-order Lie-Euler method ``g_{n+1} = g_n exp(h xi(t_n))`` (:func:`lie_euler`) stays on
 the group too; RKMK4 (:func:`integrate_body_velocity`) has order 4. Both take the body
@@ -29,9 +36,17 @@ from __future__ import annotations
 import numpy as np
 
 from geomech.validation import as_array, broadcast_batch, positive_integer, real_number, require_se2
-from geomech.se2 import SE2, _pairwise_scan, right_jacobian_inverse
+from geomech.se2 import SE2, _bracket_components, _no_overflow, _pairwise_scan, bracket, right_jacobian_inverse
 
-__all__ = ["rkmk4_increments", "compose_increments", "integrate_body_velocity", "lie_euler"]
+__all__ = ["rkmk4_increments", "magnus4_increments", "magnus6_increments", "GAUSS2_NODES", "GAUSS3_NODES",
+           "compose_increments", "integrate_body_velocity", "lie_euler"]
+
+#: The two Gauss-Legendre nodes of ``[0, 1]``, ``1/2 -+ sqrt(3)/6``: :func:`magnus4_increments`
+#: samples ``xi`` at ``t_n + c h`` for these ``c``.
+GAUSS2_NODES = 0.5 + np.sqrt(3.0) / 6.0 * np.array([-1.0, 1.0])
+#: The three Gauss-Legendre nodes of ``[0, 1]``, ``1/2 - sqrt(15)/10, 1/2, 1/2 + sqrt(15)/10``
+#: (:func:`magnus6_increments`).
+GAUSS3_NODES = 0.5 + np.sqrt(15.0) / 10.0 * np.array([-1.0, 0.0, 1.0])
 
 
 def _jr_inverse_times(omega: np.ndarray, xi: np.ndarray) -> np.ndarray:
@@ -75,11 +90,124 @@ def rkmk4_increments(xi_start, xi_mid, xi_end, h) -> np.ndarray:
     return h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
 
 
+def _checked_samples(samples: dict, h, where: str):
+    """The twist samples (each ``(..., 3)``) and ``h[..., None]``, checked and their batch shapes broadcast."""
+    arrays = [as_array(v, name, (3,), where=where) for name, v in samples.items()]
+    h = as_array(h, "h", where=where)
+    broadcast_batch({**{name: a.shape[:-1] for name, a in zip(samples, arrays)}, "h": h.shape}, where=where)
+    return arrays, h[..., None]
+
+
+def magnus4_increments(xi_1, xi_2, h) -> np.ndarray:
+    r"""One fourth-order Magnus step per row, from ``xi`` at the two Gauss-Legendre nodes of the step.
+
+    With ``xi_1 = xi(t_n + c_1 h)``, ``xi_2 = xi(t_n + c_2 h)``, ``c = 1/2 -+ sqrt(3)/6``
+    (:data:`GAUSS2_NODES`), the increment with ``g(t_n + h) = g(t_n) exp(Omega)`` is::
+
+        Omega = h/2 (xi_1 + xi_2) + sqrt(3)/12 h^2 [xi_1, xi_2]        (local error O(h^5))
+
+    ``[., .]`` is :func:`geomech.se2.bracket`. Derivation: Picard iteration of
+    ``Omega_dot = xi + 1/2 [Omega, xi] + ...`` from ``Omega(0) = 0`` gives the Magnus series::
+
+        Omega(h) = int_0^h xi dt + 1/2 int_0^h [int_0^t xi ds, xi(t)] dt + (two brackets and more).
+
+    Expand about the midpoint, ``xi(t_n + h/2 + tau) = a + b tau + c tau^2 + O(tau^3)``. The
+    first integral is ``h a + h^3/12 c + O(h^5)`` (odd powers of ``tau`` integrate to zero); in
+    the second, ``int_0^t xi ds = a t + b (t^2 - h t)/2 + ...`` and the bracket with
+    ``xi(t) = a + b (t - h/2) + ...`` is ``[a, b] t^2/2 + O(t^3)``, so the term is
+    ``h^3/12 [a, b] + O(h^4)``; the terms with two brackets start with ``[a, [a, a]] = 0``.
+    Since the method is symmetric in time its local error is odd, ``O(h^5)``, and::
+
+        Omega(h) = h a + h^3/12 c + h^3/12 [a, b] + O(h^5).
+
+    At the Gauss nodes ``xi_{1,2} = a -+ sqrt(3)/6 h b + h^2/12 c + ...``, so ``h/2 (xi_1 + xi_2)
+    = h a + h^3/12 c + O(h^5)`` (two-point Gauss quadrature) and ``[xi_1, xi_2] = sqrt(3)/3 h [a, b]
+    + O(h^3)``: the bracket term needs the factor ``sqrt(3)/12 h^2``. The sign is that of
+    ``g_dot = g hat(xi)`` (the body velocity acting on the right); for ``Y_dot = A Y`` every
+    bracket is reversed (:func:`magnus6_increments`).
+
+    Args:
+        xi_1, xi_2: ``xi`` at the two nodes, shapes ``(..., 3)``.
+        h: step sizes, scalar or shape ``(...)``.
+
+    Returns:
+        ``Omega``, shape ``(..., 3)``.
+
+    Example:
+        >>> xi = np.array([1.0, 0.0, 0.5])
+        >>> magnus4_increments(xi, xi, 0.1)         # a constant twist: exactly h xi
+        array([0.1 , 0.  , 0.05])
+    """
+    (x1, x2), h = _checked_samples({"xi_1": xi_1, "xi_2": xi_2}, h, "magnus4_increments")
+    return 0.5 * h * (x1 + x2) + np.sqrt(3.0) / 12.0 * h * h * bracket(x1, x2)
+
+
+def magnus6_increments(xi_1, xi_2, xi_3, h) -> np.ndarray:
+    r"""One sixth-order Magnus step per row, from ``xi`` at the three Gauss-Legendre nodes of the step.
+
+    With ``xi_k = xi(t_n + c_k h)``, ``c = 1/2 - sqrt(15)/10, 1/2, 1/2 + sqrt(15)/10``
+    (:data:`GAUSS3_NODES`; the middle one is the midpoint), the increment with
+    ``g(t_n + h) = g(t_n) exp(Omega)`` is (local error ``O(h^7)``)::
+
+        a1 = h xi_2,   a2 = sqrt(15)/3 h (xi_3 - xi_1),   a3 = 10/3 h (xi_3 - 2 xi_2 + xi_1)
+        C1 = [a2, a1],   C2 = -1/60 [2 a3 + C1, a1]
+        Omega = a1 + a3/12 + 1/240 [a2 + C2, -20 a1 - a3 + C1]
+
+    Derivation. With ``xi(t_n + h/2 + tau) = b_1 + b_2 tau + b_3 tau^2 + ...`` the
+    combinations are ``a_k = h^k b_k + O(h^{k+2})``: ``a1`` is ``h`` times the midpoint value,
+    ``a2`` and ``a3`` are scaled first and second differences over the nodes
+    ``+-sqrt(15)/10 h``, and ``a1 + a3/12 = h/18 (5 xi_1 + 8 xi_2 + 5 xi_3)`` is three-point
+    Gauss quadrature of ``int xi dt``, exact for polynomials of degree 5. The Magnus series of
+    :func:`magnus4_increments`, now carried to three brackets with the Taylor polynomial of
+    ``xi``, is to ``O(h^7)`` that integral plus brackets of ``a1, a2, a3``; Blanes, Casas and
+    Ros (BIT 40, 2000) and Blanes, Casas, Oteo and Ros (Phys. Rep. 470, 2009) collect them
+    into the nested form above, written there for ``Y_dot = A Y``.
+    For ``g_dot = g hat(xi)``: ``(g^-1)_dot = -hat(xi) g^-1`` is of that form with
+    ``A = -hat(xi)``, and ``g(t_n + h) = g(t_n) exp(-Omega_A)``; a term of ``Omega_A`` with ``k``
+    brackets has ``k + 1`` factors ``A = -xi``, so ``-Omega_A`` keeps its terms with an even
+    number of brackets and changes the sign of the others: every bracket is reversed,
+    which is the form above. (The same rule turns the published fourth-order
+    ``-sqrt(3)/12 h^2 [A_1, A_2]`` into :func:`magnus4_increments`' ``+``.) The order 6 and the
+    sign are tested (``tests/geomech/test_magnus.py``).
+
+    Args:
+        xi_1, xi_2, xi_3: ``xi`` at the three nodes, shapes ``(..., 3)``.
+        h: step sizes, scalar or shape ``(...)``.
+
+    Returns:
+        ``Omega``, shape ``(..., 3)``.
+
+    Example:
+        >>> xi = np.array([1.0, 0.0, 0.5])
+        >>> magnus6_increments(xi, xi, xi, 0.1)     # a constant twist: exactly h xi
+        array([0.1 , 0.  , 0.05])
+    """
+    (x1, x2, x3), h = _checked_samples({"xi_1": xi_1, "xi_2": xi_2, "xi_3": xi_3}, h, "magnus6_increments")
+    with _no_overflow("magnus6_increments"):
+        return _magnus6(x1, x2, x3, h)
+
+
+def _magnus6(x1: np.ndarray, x2: np.ndarray, x3: np.ndarray, h) -> np.ndarray:
+    """:func:`magnus6_increments` for checked twists ``(..., 3)`` and ``h`` a number or ``(..., 1)``."""
+    a1 = h * x2
+    a2 = np.sqrt(15.0) / 3.0 * h * (x3 - x1)
+    a3 = 10.0 / 3.0 * h * (x3 - 2.0 * x2 + x1)
+    c1 = _bracket(a2, a1)
+    c2 = -1.0 / 60.0 * _bracket(2.0 * a3 + c1, a1)
+    return a1 + a3 / 12.0 + 1.0 / 240.0 * _bracket(a2 + c2, -20.0 * a1 - a3 + c1)
+
+
+def _bracket(xi: np.ndarray, eta: np.ndarray) -> np.ndarray:
+    """:func:`geomech.se2.bracket` of checked twists (the components, without the checks)."""
+    return _bracket_components(xi, eta, np.broadcast_shapes(xi.shape, eta.shape)[:-1])
+
+
 def compose_increments(g0: SE2, omegas) -> tuple[SE2, np.ndarray]:
     r"""The poses ``g_n = g0 exp(Omega_0) ... exp(Omega_{n-1})`` for ``n = 0..M``.
 
-    ``g0`` then ``SE2.cumprod(omegas, start=g0)``; the heading is summed by the same pairwise
-    scan, so both drift like ``log M`` (a few 1e-14, relative, over 10^5 steps).
+    The running products :meth:`SE2.cumprod <geomech.se2.SE2.cumprod>` of ``g0, exp(Omega_0), ...,
+    exp(Omega_{M-1})``; the heading is summed by the same pairwise scan, so both drift like
+    ``log M`` (a few 1e-14, relative, over 10^5 steps).
 
     Args:
         g0: a single ``SE2``.
@@ -93,7 +221,12 @@ def compose_increments(g0: SE2, omegas) -> tuple[SE2, np.ndarray]:
     om = as_array(omegas, "omegas", (3,), where="compose_increments")
     if om.ndim != 2:
         raise ValueError(f"compose_increments: argument 'omegas' must have shape (M, 3), got {om.shape}")
-    g = SE2.concatenate([g0.reshape(1), SE2.cumprod(om, start=g0)])
+    return _compose(g0, om)
+
+
+def _compose(g0: SE2, om: np.ndarray) -> tuple[SE2, np.ndarray]:
+    """:func:`compose_increments` for a checked single pose and checked ``(M, 3)`` increments."""
+    g = SE2.cumprod(SE2.concatenate([g0.reshape(1), SE2.exp(om)]))
     theta = g0.rotation_angle() + np.concatenate([[0.0], _pairwise_scan(om[:, 2], np.add)])
     return g, theta
 
@@ -126,16 +259,19 @@ def _sample_body_velocity(xi_fun, t: np.ndarray, where: str) -> np.ndarray:
     return xi
 
 
-def integrate_body_velocity(xi_fun, t0: float, t1: float, steps: int, g0: SE2 | None = None):
-    r"""Solve ``g_dot = g hat(xi(t))`` on ``[t0, t1]`` with RKMK4 on a uniform grid.
+def integrate_body_velocity(xi_fun, t0: float, t1: float, steps: int, g0: SE2 | None = None, *,
+                            method: str = "rkmk4"):
+    r"""Solve ``g_dot = g hat(xi(t))`` on ``[t0, t1]`` with RKMK4 (or the Magnus method of order 6) on a uniform grid.
 
     Args:
         xi_fun: callable mapping a float array of times ``(K,)`` to body velocities ``(K, 3)``
-            (real and finite).
+            (real and finite); it is called once, with all the times it needs in increasing
+            order (RKMK4: the nodes and midpoints; Magnus: the three Gauss nodes of each step).
         t0: start time.
         t1: end time (``> t0``).
         steps: number of steps ``M >= 1``.
         g0: initial pose (identity by default).
+        method: ``"rkmk4"`` (:func:`rkmk4_increments`) or ``"magnus6"`` (:func:`magnus6_increments`).
 
     Returns:
         ``(t, g, theta)``: times ``(M + 1,)``, poses ``SE2`` of batch shape ``(M + 1,)``, and
@@ -150,12 +286,18 @@ def integrate_body_velocity(xi_fun, t0: float, t1: float, steps: int, g0: SE2 | 
         True
     """
     where = "integrate_body_velocity"
-    t = _uniform_grid(t0, t1, steps, where)
+    if method not in ("rkmk4", "magnus6"):
+        raise ValueError(f"{where}: argument 'method' must be 'rkmk4' or 'magnus6', got {method!r}")
+    t_all = _uniform_grid(t0, t1, 2 * positive_integer(steps, "steps", where=where), where)  # every half step
     g0 = SE2.identity() if g0 is None else _require_single_pose(g0, where)
-    h = t[1] - t[0]
-    xi_all = _sample_body_velocity(xi_fun, np.concatenate([t, t[:-1] + 0.5 * h]), where)
-    xi_nodes, xi_mid = xi_all[: steps + 1], xi_all[steps + 1:]
-    om = rkmk4_increments(xi_nodes[:-1], xi_mid, xi_nodes[1:], h)
+    t, h = t_all[0::2], t_all[2] - t_all[0]
+    if method == "rkmk4":
+        xi = _sample_body_velocity(xi_fun, t_all, where)  # at increasing times: nodes even, midpoints odd
+        om = rkmk4_increments(xi[0:-1:2], xi[1::2], xi[2::2], h)
+    else:
+        xi = _sample_body_velocity(xi_fun, (t[:-1, None] + h * GAUSS3_NODES).reshape(-1), where).reshape(-1, 3, 3)
+        with _no_overflow(where):
+            om = _magnus6(xi[:, 0], xi[:, 1], xi[:, 2], h)
     g, theta = compose_increments(g0, om)
     return t, g, theta
 
