@@ -87,6 +87,22 @@ def test_magnus6_agrees_with_rkmk4_on_the_paper_gait():
     rkmk4 = integrators.integrate_body_velocity(xi_fun, 0.0, gait.period, 2048)[1][-1]
     magnus = _magnus(6, xi_fun, gait.period, 128)
     np.testing.assert_allclose(magnus.xy_theta(), rkmk4.xy_theta(), rtol=0, atol=1e-13)
+    np.testing.assert_allclose(PAPER.simulate(gait, steps_per_period=128).g[-1].xy_theta(), magnus.xy_theta(),
+                               rtol=0, atol=1e-15)
+
+
+def test_simulate_agrees_with_scipy_solve_ivp():
+    integrate = pytest.importorskip("scipy.integrate")
+    gait = geomech.paper_gait("25rad")
+
+    def rhs(t, q):  # q = (x, y, theta): q_dot = (R(theta) (xi_x, xi_y), xi_theta)
+        xi = body_velocity_along(PAPER, gait, [t])[0]
+        c, s = np.cos(q[2]), np.sin(q[2])
+        return [c * xi[0] - s * xi[1], s * xi[0] + c * xi[1], xi[2]]
+
+    sol = integrate.solve_ivp(rhs, (0.0, gait.period), [0.0, 0.0, 0.0], method="DOP853", rtol=1e-12, atol=1e-14)
+    np.testing.assert_allclose(PAPER.simulate(gait, steps_per_period=128).g[-1].xy_theta(), sol.y[:, -1],
+                               rtol=0, atol=1e-10)
 
 
 def test_integrate_body_velocity_with_the_magnus_method():

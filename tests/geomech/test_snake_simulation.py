@@ -98,7 +98,7 @@ def test_order_of_convergence_and_default_accuracy(phase, references):
         tr = PAPER.simulate(gait, steps_per_period=int(m))
         idx = np.arange(m + 1) * (8192 // m)
         errs.append(np.abs(tr.g.as_matrix() - ref.g[idx].as_matrix()).max())
-    assert 3.8 < _slope(steps, errs) < 4.2
+    assert 5.7 < _slope(steps, errs) < 6.3  # the sixth-order Magnus method
     tr = PAPER.simulate(gait)  # default settings
     m = tr.steps_per_period
     idx = np.arange(m + 1) * (8192 // m)
@@ -281,7 +281,7 @@ def test_bad_simulation_input():
     with pytest.raises(ValueError, match=r"'g0' must be a single SE2"):
         PAPER.simulate(geomech.paper_gait(), g0=SE2.identity((2,)))
     nan_gait = geomech.FunctionGait(lambda t: np.full(t.shape + (2,), np.nan), lambda t: np.zeros(t.shape + (2,)), 2, period=1.0)
-    with pytest.raises(ValueError, match=r"'alpha' contains 2050 non-finite"):
+    with pytest.raises(ValueError, match=r"'alpha' contains 4098 non-finite"):
         PAPER.simulate(nan_gait)
     along = geomech.FunctionGait(lambda t: np.stack([0.1 * t, 0.1 * t], -1), lambda t: np.full(t.shape + (2,), 0.1), 2)
     with pytest.raises(ValueError, match=r"stays on the singular set"):

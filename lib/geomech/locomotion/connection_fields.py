@@ -792,7 +792,7 @@ def stokes_comparison(
     Args:
         snake: a three-link snake.
         gait: a periodic gait.
-        steps_per_period: RKMK4 steps of the simulation (and samples of the line integral).
+        steps_per_period: steps of the simulation (and samples of the line integral).
         n_t, n_r: quadrature nodes of the area integrals (:func:`enclosed_integral`).
         frame: the body frame all of them are computed in, as in :func:`connection_field`.
 

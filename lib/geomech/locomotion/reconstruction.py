@@ -2,8 +2,10 @@ r"""Reconstruction of the motion of a kinematic snake along a gait (paper eqs. (
 
 Along a gait ``t -> alpha(t)`` the body velocity is ``xi(t) = A(alpha(t)) alpha_dot(t)``, a
 known function of time (the connection does not depend on ``g``), and the motion solves
-``g_dot = g hat(xi)``. :func:`simulate` samples ``xi`` at every half step and integrates it
-with RKMK4 (:mod:`geomech.integrators`), so ``g`` stays exactly in SE(2).
+``g_dot = g hat(xi)``. :func:`simulate` samples ``xi`` at the start and at the three
+Gauss-Legendre nodes of every step (the middle one the midpoint) and integrates it with the
+sixth-order Magnus method (:func:`geomech.integrators.magnus6_increments`), so ``g`` stays
+exactly in SE(2).
 
 The connection ``A = numerator / D`` has a pole where ``D = 0`` (the wheel axles are
 concurrent, :meth:`~geomech.locomotion.snake.KinematicSnake.constraint_determinant`). Along a
@@ -12,11 +14,13 @@ and ``xi`` has a finite limit (a removable singularity: the paper's gait crosses
 diagonal ``alpha_1 = alpha_2`` so); otherwise the motion is infinite. :func:`simulate`
 
 * takes the limit where ``|D|`` is small (Lagrange extrapolation from nearby times),
-* locates every sign change of ``D`` between samples (inverse interpolation at Chebyshev
-  points, all at once) and raises if the numerator does not vanish there (a pole),
-* estimates its own error where ``|D|`` is small by step doubling (the RKMK4 solution with
-  twice the step uses the same samples) and raises if a close pass by ``D = 0`` is not
-  resolved, naming the time and the distance,
+* locates every sign change of ``D`` between samples (inverse interpolation through the
+  samples around it, or at Chebyshev points of the bracket where those do not pin it down,
+  all at once) and raises if the numerator does not vanish there (a pole),
+* estimates the error where ``|D|`` is small by step doubling (Simpson's rule on the nodes
+  and midpoints, with the step and with twice the step, a cruder rule than the Magnus
+  method's) and raises if a close pass by ``D = 0`` is not resolved, naming the time and
+  the distance,
 * and checks the gait itself: finite real samples in ``|alpha_i| < pi``, ``alpha_dot``
   consistent with ``alpha`` (Simpson's rule on the samples), and periodicity.
 
@@ -34,6 +38,7 @@ Example:
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 
 import numpy as np
@@ -46,7 +51,7 @@ from geomech.validation import (
     require_instance,
     require_se2,
 )
-from geomech.integrators import compose_increments, rkmk4_increments
+from geomech.integrators import GAUSS3_NODES, _compose, _magnus6
 from geomech.locomotion.gaits import Gait
 from geomech.locomotion.snake import KinematicSnake
 from geomech.se2 import SE2
@@ -54,10 +59,10 @@ from geomech.se2 import SE2
 __all__ = ["DEFAULT_STEPS_PER_PERIOD", "MAX_SAMPLES", "simulate", "body_velocity_along", "Trajectory", "check_gait",
            "GaitCheck"]
 
-#: Default RKMK4 steps per gait period of :func:`simulate` (per 2 pi seconds for a
+#: Default Magnus steps per gait period of :func:`simulate` (per 2 pi seconds for a
 #: non-periodic gait).
 DEFAULT_STEPS_PER_PERIOD = 512
-#: The largest number of samples ``2 steps + 1`` one call of :func:`simulate` accepts (about
+#: The largest number of samples ``4 steps + 1`` one call of :func:`simulate` accepts (about
 #: 1 kB of memory each for a three-link snake).
 MAX_SAMPLES = 2_000_000
 
@@ -76,6 +81,9 @@ _ROUNDING = 8 * np.finfo(float).eps
 _NODES = np.array([-4.0, -3.0, -2.0, -1.0, 1.0, 2.0, 3.0, 4.0])
 # Lagrange weights of the value at 0 from those nodes: prod_{m != j} x_m / (x_m - x_j).
 _WEIGHTS = np.array([np.prod([xm / (xm - xj) for xm in _NODES if xm != xj]) for xj in _NODES])
+# The sample times of a step of simulate, in units of the step: its start and the three
+# Gauss-Legendre nodes of magnus6_increments (the middle one the midpoint).
+_STAGES = np.concatenate([[0.0], GAUSS3_NODES])
 # The nine Chebyshev points of [0, 1], ends included: the nodes of a round of root location.
 _CHEBYSHEV = 0.5 - 0.5 * np.cos(np.pi * np.arange(9) / 8)
 
@@ -91,7 +99,7 @@ class Trajectory:
         xi: body velocities ``(T, 3)`` of the body link, ``A(alpha) alpha_dot``.
         theta: the body heading, unwrapped (continuous), ``(T,)``.
         periods: the number of gait periods simulated (``None`` for a non-periodic gait).
-        steps_per_period: RKMK4 steps per period (``None`` for a non-periodic gait).
+        steps_per_period: integrator steps per period (``None`` for a non-periodic gait).
         singular_crossings: times where the gait crossed ``D = 0`` (removable points).
         snake, gait: what was simulated.
     """
@@ -243,17 +251,23 @@ def _periodicity(gait: Gait, t0: float, n_joints: int, where: str, a=None) -> tu
 
 
 # ---------------------------------------------------------------------- xi along the gait
+@functools.lru_cache(maxsize=16)
 def _unit_snake(snake: KinematicSnake) -> KinematicSnake:
-    """The same snake measured in units of its length scale (so that nothing over- or underflows)."""
+    """The same snake measured in units of its length scale (so that nothing over- or underflows); snakes are immutable."""
     return KinematicSnake(snake.link_lengths / snake.length_scale, snake.body_link, snake.wheels)
 
 
 def _ratio(unit: KinematicSnake, gait: Gait, t: np.ndarray, where: str):
-    """``(alpha, alpha_dot, numerator alpha_dot, D, |numerator| |alpha_dot|)`` at times ``t``."""
+    """``(alpha, alpha_dot, numerator alpha_dot, D, |numerator| |alpha_dot|)`` at times ``t``.
+
+    The numerator and ``D`` of :meth:`~geomech.locomotion.snake.KinematicSnake.connection_parts`
+    of the unit snake (length scale 1, so without rescaling), for checked samples.
+    """
     a, ad = _gait_samples(gait, t, unit.n_joints, where)
-    num, det = unit.connection_parts(a)
-    size = np.sqrt(np.einsum("...ij,...ij->...", num, num) * np.einsum("...j,...j->...", ad, ad)) + 1e-300
-    return a, ad, np.einsum("...ij,...j->...i", num, ad), det, size
+    columns, alpha_rows, det = unit._unit_parts(a, where)
+    num = np.stack(unit._numerator(columns, alpha_rows), axis=-2)
+    size = np.sqrt(np.einsum("kij,kij->k", num, num) * np.einsum("kj,kj->k", ad, ad)) + 1e-300
+    return a, ad, np.einsum("kij,kj->ki", num, ad), det, size
 
 
 _CHECK_FIRST = "check_gait(snake, gait) reports every meeting with D = 0 before a simulation"
@@ -295,15 +309,13 @@ def _limits(unit, gait, tk: np.ndarray, nk, dk, sk, time_scale: float, where: st
 
 
 def _xi_samples(unit, gait, t: np.ndarray, time_scale: float, where: str):
-    """``(alpha, alpha_dot, xi, D)`` at times ``t`` (1-D), in units of the length scale."""
-    a, ad = _gait_samples(gait, t, unit.n_joints, where)
-    n, det = unit.body_velocity_parts(a, ad)
+    """``(alpha, alpha_dot, xi, D, numerator alpha_dot, its size)`` at times ``t`` (1-D), in units of the length scale."""
+    a, ad, n, det, size = _ratio(unit, gait, t, where)
     near = np.abs(det) < _NEAR_REL
     xi = n / np.where(near, 1.0, det)[:, None]
     if near.any():
-        _, _, nk, dk, sk = _ratio(unit, gait, t[near], where)
-        xi[near] = _limits(unit, gait, t[near], nk, dk, sk, time_scale, where)
-    return a, ad, xi, det
+        xi[near] = _limits(unit, gait, t[near], n[near], det[near], size[near], time_scale, where)
+    return a, ad, xi, det, n, size
 
 
 def _inverse_interpolation(d: np.ndarray) -> np.ndarray:
@@ -355,12 +367,40 @@ def _locate_sign_changes(unit, gait, lo, hi, time_scale: float, where: str):
     return roots, n_root, size
 
 
-def _crossings(unit, gait, t: np.ndarray, det: np.ndarray, time_scale: float, where: str):
+def _roots_from_samples(t, det, n, size, between, tol: float):
+    r"""Roots of ``D`` in the brackets ``[t_k, t_{k+1}]`` (``k`` in ``between``) from the samples already taken.
+
+    Inverse interpolation (:func:`_inverse_interpolation`) through the eight samples around
+    each bracket (three before it, three after, fewer at an end of ``t``), where ``D`` is
+    monotonic among them; the difference of the two values through seven of them (leaving out
+    the first or the last) estimates the error of either, more than that of all eight.
+
+    Returns:
+        ``(roots, numerator at the roots, size, found)``: like :func:`_locate_sign_changes`, and
+        which brackets are done (error at most ``tol``, the root inside the bracket).
+    """
+    window = np.clip(between - 3, 0, t.shape[0] - 8)[:, None] + np.arange(8)
+    d, tw = det[window], t[window]
+    rising = np.diff(d, axis=-1) > 0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        weights = _inverse_interpolation(d)
+        root = (weights * tw).sum(axis=-1)
+        error = np.abs((_inverse_interpolation(d[:, :-1]) * tw[:, :-1]).sum(axis=-1)
+                       - (_inverse_interpolation(d[:, 1:]) * tw[:, 1:]).sum(axis=-1))
+    found = (rising.all(axis=-1) | ~rising.any(axis=-1)) & (error <= tol) & (t[between] <= root) & (root <= t[between + 1])
+    return root, np.einsum("kj,kji->ki", weights, n[window]), size[window].max(axis=-1), found
+
+
+def _crossings(unit, gait, t: np.ndarray, det: np.ndarray, n: np.ndarray, size: np.ndarray, time_scale: float,
+               where: str):
     """Times where ``D`` changes sign between or at samples, and which of them are poles.
 
-    A sample on ``D = 0`` (to rounding) with a sign change across it, or at either end, is a
-    root; a sign change between samples is located (:func:`_locate_sign_changes`). A root is a
-    pole where the numerator ``adj(omega_xi) b`` does not vanish with ``D`` (relative to its size).
+    ``n`` and ``size``: the numerator ``adj(omega_xi) b`` and its scale at the samples
+    (:func:`_ratio`). A sample on ``D = 0`` (to rounding) with a sign change across it, or at
+    either end, is a root; a sign change between samples is located from the samples around
+    it (:func:`_roots_from_samples`) or, where they do not pin it down, by sampling the bracket
+    (:func:`_locate_sign_changes`). A root is a pole where the numerator does not vanish with
+    ``D`` (relative to its size).
 
     Returns:
         ``(times, pole)``, sorted by time.
@@ -370,12 +410,15 @@ def _crossings(unit, gait, t: np.ndarray, det: np.ndarray, time_scale: float, wh
     on = np.nonzero((s[1:-1] == 0) & (s[:-2] * s[2:] < 0))[0] + 1
     on = np.concatenate([[0] if s[0] == 0 else [], on, [len(s) - 1] if s[-1] == 0 else []]).astype(int)  # ends too
     times, ratio = [np.empty(0)], [np.empty(0)]
-    if between.size:
-        located, n_at, size = _locate_sign_changes(unit, gait, t[between], t[between + 1], time_scale, where)
-        times.append(located), ratio.append(np.linalg.norm(n_at, axis=-1) / size)
     if on.size:
-        _, _, n_on, _, size_on = _ratio(unit, gait, t[on], where)
-        times.append(t[on]), ratio.append(np.linalg.norm(n_on, axis=-1) / size_on)
+        times.append(t[on]), ratio.append(np.linalg.norm(n[on], axis=-1) / size[on])
+    if between.size and t.shape[0] >= 8:
+        root, n_at, size_at, found = _roots_from_samples(t, det, n, size, between, 1e-13 * time_scale)
+        times.append(root[found]), ratio.append(np.linalg.norm(n_at[found], axis=-1) / size_at[found])
+        between = between[~found]
+    if between.size:
+        located, n_at, size_at = _locate_sign_changes(unit, gait, t[between], t[between + 1], time_scale, where)
+        times.append(located), ratio.append(np.linalg.norm(n_at, axis=-1) / size_at)
     times, ratio = np.concatenate(times), np.concatenate(ratio)
     order = np.argsort(times)
     return times[order], ratio[order] > _POLE_REL
@@ -396,11 +439,12 @@ def _refuse_poles(gait, times, pole, where: str) -> None:
 def _check_close_passes(t, xi, det, om, where: str) -> None:
     r"""Step doubling where ``|D|`` is small: raise if a close pass by ``D = 0`` is not resolved.
 
-    RKMK4's increment is, to first order, Simpson's rule on ``xi``. Over each pair of steps
-    (samples ``t_{4j} .. t_{4j+4}`` at half-step spacing) the two Simpson steps and the one
-    Simpson step of twice the length differ by about 15 times the error of the two; where
-    ``|D|`` is small the body velocity can change faster than the steps resolve, and this
-    difference shows it.
+    ``t``, ``xi``, ``det``: the samples at the nodes and midpoints (half-step spacing). The
+    Magnus increment is, to first order, Gauss' rule on ``xi``; Simpson's rule on the same
+    steps is a cruder one, its error an upper estimate. Over each pair of steps (samples
+    ``t_{4j} .. t_{4j+4}``) the two Simpson steps and the one Simpson step of twice the length
+    differ by about 15 times the error of the two; where ``|D|`` is small the body velocity
+    can change faster than the steps resolve, and this difference shows it.
     """
     pairs = om.shape[0] // 2
     if pairs == 0:
@@ -452,8 +496,8 @@ def body_velocity_along(snake: KinematicSnake, gait: Gait, t) -> np.ndarray:
         raise ValueError(f"{where}: argument 't' must be a 1-D array of increasing times, got shape {tt.shape}")
     unit = _unit_snake(snake)
     time_scale = gait.period if gait.period is not None else 1.0
-    _, _, xi, det = _xi_samples(unit, gait, tt, time_scale, where)
-    _refuse_poles(gait, *_crossings(unit, gait, tt, det, time_scale, where), where)
+    _, _, xi, det, n, size = _xi_samples(unit, gait, tt, time_scale, where)
+    _refuse_poles(gait, *_crossings(unit, gait, tt, det, n, size, time_scale, where), where)
     return xi * np.array([snake.length_scale, snake.length_scale, 1.0])
 
 
@@ -495,10 +539,10 @@ def _time_grid(gait, periods, steps_per_period, t0, duration, steps, where: str)
         n_periods = positive_number(periods, "periods", where=where)
         duration = n_periods * period
         steps = max(1, round(min(n_periods * steps_per_period, 1e18)))
-    if 2 * steps + 1 > MAX_SAMPLES:
+    if 4 * steps + 1 > MAX_SAMPLES:
         raise ValueError(
-            f"{where}: the request needs {steps} steps ({2 * steps + 1} samples of the gait, about "
-            f"{(2 * steps + 1) * 1e-6:.3g} GB), more than the {MAX_SAMPLES} samples one call accepts; "
+            f"{where}: the request needs {steps} steps ({4 * steps + 1} samples of the gait, about "
+            f"{(4 * steps + 1) * 1e-6:.3g} GB), more than the {MAX_SAMPLES} samples one call accepts; "
             "simulate fewer periods or fewer steps, or continue from the last pose with g0=..."
         )
     if period is not None and abs(t0) >= period:
@@ -518,9 +562,11 @@ def simulate(snake: KinematicSnake, gait: Gait, periods=1, steps_per_period: int
     r"""Reconstruct the motion ``g(t)`` of the body frame along a gait.
 
     Solves ``g_dot = g hat(xi)``, ``xi = A(alpha(t)) alpha_dot(t)`` (paper eqs. (37), (119))
-    with RKMK4 (:mod:`geomech.integrators`), the body velocity sampled at every half step.
+    with the sixth-order Magnus method (:func:`geomech.integrators.magnus6_increments`), the
+    body velocity sampled at the start and the three Gauss-Legendre nodes of every step:
+    since ``xi`` does not depend on ``g``, each step is a closed formula in its samples.
     Where ``|D|`` is small ``xi`` is the limit along the gait; sign changes of ``D`` between
-    samples are located (inverse interpolation at Chebyshev points) and refused if they are
+    samples are located (inverse interpolation) and refused if they are
     poles (:func:`check_gait` reports them beforehand); a close pass by ``D = 0`` that the
     steps do not resolve (step-doubling error estimate above 1e-6 of the motion; a tangential
     touch between two samples shows only there) is refused, naming the time and the distance.
@@ -533,8 +579,9 @@ def simulate(snake: KinematicSnake, gait: Gait, periods=1, steps_per_period: int
         gait: a :class:`geomech.locomotion.gaits.Gait` with ``n_shape = N - 1``.
         periods: number of gait periods to simulate (needs ``gait.period``); may be
             fractional, but :meth:`Trajectory.net_displacement` then refuses.
-        steps_per_period: RKMK4 steps per period (default ``DEFAULT_STEPS_PER_PERIOD`` = 512,
-            final-pose error ~1e-12 for the paper's gait).
+        steps_per_period: integrator steps per period (default ``DEFAULT_STEPS_PER_PERIOD`` = 512;
+            the final-pose error for the paper's gait is ~2e-12 with 64 steps, ~2e-14, the
+            level of rounding, from 128 on).
         g0: the body frame's initial pose (identity by default).
         t0, duration: start time; simulate ``[t0, t0 + duration]`` instead of whole periods
             (required for a non-periodic gait).
@@ -558,13 +605,13 @@ def simulate(snake: KinematicSnake, gait: Gait, periods=1, steps_per_period: int
     t0, duration, steps, n_periods, steps_per_period = _time_grid(
         gait, periods, steps_per_period, t0, duration, steps, where)
     h = duration / steps
-    t_all = t0 + 0.5 * h * np.arange(2 * steps + 1)  # nodes at even, midpoints at odd indices
+    t_all = t0 + h * np.append((np.arange(steps)[:, None] + _STAGES).reshape(-1), steps)  # t_n, Gauss nodes
     unit = _unit_snake(snake)
     time_scale = gait.period if gait.period is not None else 1.0
-    alpha, alpha_dot, xi, det = _xi_samples(unit, gait, t_all, time_scale, where)
-    _check_consistency(t_all, alpha, alpha_dot, where)
+    alpha, alpha_dot, xi, det, n, size = _xi_samples(unit, gait, t_all, time_scale, where)
+    _check_consistency(t_all[0::2], alpha[0::2], alpha_dot[0::2], where)  # nodes and midpoints
     if gait.period is not None:
-        one_period = 2 * steps_per_period  # the sample index of t0 + period, if simulated
+        one_period = 4 * steps_per_period  # the sample index of t0 + period, if simulated
         known = alpha[[0, one_period]] if duration >= gait.period and one_period < alpha.shape[0] else None
         if known is not None and t_all[one_period] != t0 + gait.period:
             known = None
@@ -574,14 +621,14 @@ def simulate(snake: KinematicSnake, gait: Gait, periods=1, steps_per_period: int
                 f"{where}: argument 'gait' declares period {gait.period!r} but alpha(t0 + period) - alpha(t0) = "
                 f"{np.round(drift, 12).tolist()} at t0 = {t0!r}; it is not periodic"
             )
-    crossings, pole = _crossings(unit, gait, t_all, det, time_scale, where)
+    crossings, pole = _crossings(unit, gait, t_all, det, n, size, time_scale, where)
     _refuse_poles(gait, crossings, pole, where)
-    om = rkmk4_increments(xi[0:-1:2], xi[1::2], xi[2::2], h)
-    _check_close_passes(t_all, xi, det, om, where)
+    om = _magnus6(xi[1::4], xi[2::4], xi[3::4], h)  # checked samples: magnus6_increments without the checks
+    _check_close_passes(t_all[0::2], xi[0::2], det[0::2], om, where)
     scale = np.array([snake.length_scale, snake.length_scale, 1.0])
-    g, theta = compose_increments(g0, om * scale)
-    return Trajectory(snake=snake, gait=gait, t=t_all[0::2], g=g, theta=theta, alpha=alpha[0::2],
-                      alpha_dot=alpha_dot[0::2], xi=xi[0::2] * scale, periods=n_periods,
+    g, theta = _compose(g0, om * scale)
+    return Trajectory(snake=snake, gait=gait, t=t_all[0::4], g=g, theta=theta, alpha=alpha[0::4],
+                      alpha_dot=alpha_dot[0::4], xi=xi[0::4] * scale, periods=n_periods,
                       steps_per_period=steps_per_period if gait.period is not None else None,
                       singular_crossings=crossings)
 
@@ -680,9 +727,8 @@ def check_gait(snake: KinematicSnake, gait: Gait, samples: int = 1024, *, t0: fl
     t0, duration, steps, _, _ = _time_grid(gait, 1, steps, t0, duration, None if duration is None else steps, where)
     t = t0 + 0.5 * duration / steps * np.arange(2 * steps + 1)
     unit, time_scale = _unit_snake(snake), gait.period if gait.period is not None else 1.0
-    alpha, alpha_dot = _gait_samples(gait, t, snake.n_joints, where)
-    det = unit.constraint_determinant(alpha)
-    times, pole = _crossings(unit, gait, t, det, time_scale, where)
+    alpha, alpha_dot, n, det, size = _ratio(unit, gait, t, where)
+    times, pole = _crossings(unit, gait, t, det, n, size, time_scale, where)
     limits = np.full(times.shape + (3,), np.nan)
     if (~pole).any():
         _, _, nk, dk, sk = _ratio(unit, gait, times[~pole], where)

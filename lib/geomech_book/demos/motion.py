@@ -1,11 +1,13 @@
 r"""Studying the reconstructed motion of a kinematic snake (paper Section 4, Figures 13-14).
 
 :func:`geomech.locomotion.reconstruction.simulate` solves the reconstruction equation
-``g_dot = g hat(xi)``, ``xi = A(alpha) alpha_dot`` (paper eqs. (39), (119)) with the RKMK4
-Lie-group integrator. This module holds the tools the book uses to *check* that motion:
+``g_dot = g hat(xi)``, ``xi = A(alpha) alpha_dot`` (paper eqs. (39), (119)) with the
+sixth-order Magnus Lie-group integrator. This module holds the tools the book uses to *check*
+that motion:
 
-* :func:`convergence_study`: the order of convergence of RKMK4 (4) next to the first-order
-  Lie-Euler method ``g_{n+1} = g_n exp(h xi(t_n))`` (:func:`geomech.integrators.lie_euler`);
+* :func:`convergence_study`: the order of convergence of RKMK4 (4,
+  :func:`geomech.integrators.integrate_body_velocity`) next to the first-order Lie-Euler
+  method ``g_{n+1} = g_n exp(h xi(t_n))`` (:func:`geomech.integrators.lie_euler`);
 * :func:`lateral_velocities`: the sideways (body ``y``) velocity of any frame of the snake,
   from finite differences of the simulated world poses, i.e. independently of the
   constraint equations; a wheeled link centre must give zero, other points need not;
@@ -30,7 +32,7 @@ import math
 import numpy as np
 
 from geomech.validation import as_array, is_real_number, require_instance
-from geomech.integrators import lie_euler
+from geomech.integrators import integrate_body_velocity, lie_euler
 from geomech.locomotion.connection_fields import StokesComparison
 from geomech.locomotion.gaits import Gait
 from geomech.locomotion.reconstruction import Trajectory, body_velocity_along
@@ -49,8 +51,9 @@ def _check_steps(steps_per_period, where):
 def convergence_study(snake: KinematicSnake, gait: Gait, steps=(8, 16, 32, 64, 128), reference_steps: int = 8192) -> dict:
     r"""Global error after one period versus the number of steps, for RKMK4 and Lie-Euler.
 
-    The error is the largest entry of ``|g_m(T) - g_ref(T)|`` (homogeneous matrices), with
-    the reference computed by RKMK4 with ``reference_steps`` steps. The observed order is the
+    Both integrate :func:`~geomech.locomotion.reconstruction.body_velocity_along` (removable
+    crossings resolved). The error is the largest entry of ``|g_m(T) - g_ref(T)|`` (homogeneous
+    matrices), with the reference computed by RKMK4 with ``reference_steps`` steps. The observed order is the
     slope of a least-squares line through ``(log m, -log error)``.
 
     Args:
@@ -76,12 +79,13 @@ def convergence_study(snake: KinematicSnake, gait: Gait, steps=(8, 16, 32, 64, 1
     ref_m = _check_steps(reference_steps, where)
     if ref_m <= s.max():
         raise ValueError(f"{where}: argument 'reference_steps' must exceed max(steps) = {int(s.max())}, got {ref_m}")
-    ref = snake.simulate(gait, periods=1, steps_per_period=ref_m).g[-1].as_matrix()
-    errors = {"RKMK4": [], "Lie-Euler": []}
     xi_fun = lambda t: body_velocity_along(snake, gait, t)  # noqa: E731 - removable crossings resolved
+
+    ref = integrate_body_velocity(xi_fun, 0.0, gait.period, ref_m)[1][-1].as_matrix()
+    errors = {"RKMK4": [], "Lie-Euler": []}
     for m in s:
         m = int(m)
-        errors["RKMK4"].append(np.abs(snake.simulate(gait, periods=1, steps_per_period=m).g[-1].as_matrix() - ref).max())
+        errors["RKMK4"].append(np.abs(integrate_body_velocity(xi_fun, 0.0, gait.period, m)[1][-1].as_matrix() - ref).max())
         lie_euler_end = lie_euler(xi_fun, 0.0, gait.period, m)[1][-1]
         errors["Lie-Euler"].append(np.abs(lie_euler_end.as_matrix() - ref).max())
     out = {"steps": s.astype(int), "errors": {k: np.array(v) for k, v in errors.items()}, "order": {}}

@@ -283,13 +283,15 @@ def hatton_body_velocity(gait_h: Gait, t, snake: KinematicSnake | None = None) -
 def hatton_motion(gait_h: Gait, snake: KinematicSnake | None = None, steps: int = 512):
     r"""One cycle of the motion computed in ``sysplotter``'s convention.
 
-    ``g_dot = g hat(xi)`` with ``xi = -A_h alpha_dot_h`` (as ``se2_integrator.m``), solved with
-    RKMK4 (:func:`geomech.integrators.integrate_body_velocity`) on ``[0, T]``.
+    ``g_dot = g hat(xi)`` with ``xi = -A_h alpha_dot_h`` (as ``se2_integrator.m``), solved on
+    ``[0, T]`` with the integrator of :meth:`~geomech.locomotion.snake.KinematicSnake.simulate`, the
+    sixth-order Magnus method (:func:`geomech.integrators.integrate_body_velocity`), so that the
+    two conventions are compared on the same grid with the same method.
 
     Args:
         gait_h: a periodic two-joint gait in ``sysplotter``'s joint angles.
         snake: a three-link snake (default :func:`sysplotter_snake`).
-        steps: RKMK4 steps.
+        steps: integrator steps.
 
     Returns:
         ``(t, g, theta)`` as :func:`~geomech.integrators.integrate_body_velocity` returns them.
@@ -300,7 +302,8 @@ def hatton_motion(gait_h: Gait, snake: KinematicSnake | None = None, steps: int 
         raise ValueError(f"{where}: argument 'gait_h' must be periodic")
     steps = positive_integer(steps, "steps", minimum=8, where=where)
     snake = _snake(snake, where)
-    return integrate_body_velocity(lambda t: hatton_body_velocity(gait_h, t, snake), 0.0, gait_h.period, steps)
+    return integrate_body_velocity(lambda t: hatton_body_velocity(gait_h, t, snake), 0.0, gait_h.period, steps,
+                                   method="magnus6")
 
 
 def net_displacements(gait_h: EllipseGait | None = None, snake: KinematicSnake | None = None,
@@ -316,7 +319,7 @@ def net_displacements(gait_h: EllipseGait | None = None, snake: KinematicSnake |
     Args:
         gait_h: an ellipse in ``sysplotter``'s angles (default :func:`hatton_circle_gait`).
         snake: a three-link snake (default :func:`sysplotter_snake`).
-        steps: RKMK4 steps per cycle, for both.
+        steps: steps per cycle, for both.
 
     Returns:
         dict ``{"hatton": (3,), "book": (3,)}``.

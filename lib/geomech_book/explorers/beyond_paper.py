@@ -29,7 +29,7 @@ class ConventionsExplorer(ChoiceMixin, Explorer):
     book's plane with ``dA^x`` and ``A``, and the same gait with its angles swapped
     (:func:`~geomech_book.demos.sysplotter.reverse_joint_order`), of the opposite sense. Below:
     the net displacement per cycle computed in both conventions
-    (:func:`~geomech_book.demos.sysplotter.net_displacements`, ``STEPS`` RKMK4 steps).
+    (:func:`~geomech_book.demos.sysplotter.net_displacements`, ``STEPS`` steps).
 
     A circle closer than ``MIN_GAP_DEG`` to the singular set ``alpha_1 = alpha_2`` (or
     crossing it) is drawn but not simulated: its motion is infinite or unresolved, and the

@@ -38,7 +38,7 @@ class FrameChoiceExplorer(Explorer):
 
     A control change only integrates over the new gait: each frame's height functions are
     computed once on a ``GRID x GRID`` grid of the square and interpolated bilinearly; the
-    exact motion is one simulation (``STEPS`` RKMK4 steps), conjugated into each frame.
+    exact motion is one simulation (``STEPS`` steps), conjugated into each frame.
 
     ``model()`` returns ``gait``, ``radius_deg`` (the radius used), ``note`` (or None),
     ``exact`` and ``estimate`` (frame name -> ``(3,)``).

@@ -48,7 +48,7 @@ class GaitDesignExplorer(ChoiceMixin, Explorer):
             default :func:`quick_designs`.
         snake: the snake they were designed for (the paper's by default).
 
-    ``model()`` returns ``design``, ``trajectory`` (``STEPS_PER_PERIOD`` RKMK4 steps),
+    ``model()`` returns ``design``, ``trajectory`` (``STEPS_PER_PERIOD`` steps),
     ``index`` (the sample at ``t``), ``alpha`` (the shape there), ``net`` and ``path_length``.
     """
 

@@ -71,7 +71,7 @@ class LongerSnakeExplorer(ChoiceMixin, Explorer):
     (circles: removable, crosses: poles). The text gives the net displacement per cycle, or
     why the snake cannot follow the gait (:func:`~geomech.locomotion.reconstruction.check_gait`).
 
-    Motions are simulated with ``STEPS_PER_PERIOD = 128`` RKMK4 steps per cycle and cached.
+    Motions are simulated with ``STEPS_PER_PERIOD = 128`` Magnus steps per cycle and cached.
     A control change redraws only the curves, the snakes and the texts over the kept axes
     (blitting, :meth:`dynamic_artists`): the limits of both panels stay while what they show
     fits in them and fills a good part of them (else they move to new round values), and the

@@ -31,9 +31,8 @@ class SnakeGaitExplorer(ChoiceMixin, Explorer):
     5 is point 1). Right panel: the path of the middle link over one cycle, the snake at
     ``t = 0`` (faint) and ``t = T``, and the net displacement per cycle.
 
-    The motion is simulated with ``STEPS_PER_PERIOD = 128`` RKMK4 steps (error of the net
-    displacement below ``1e-9`` for the paper's gait, against ``~1e-12`` at the library's
-    default 512 steps); trajectories are cached, so switching the field component only
+    The motion is simulated with ``STEPS_PER_PERIOD = 128`` steps of the sixth-order Magnus
+    method (error of the net displacement ~1e-14 for the paper's gait, the level of rounding); trajectories are cached, so switching the field component only
     redraws the arrows.
 
     ``model()`` returns ``gait``, ``component``, ``grid`` (radians), ``field`` (raw),

@@ -24,8 +24,8 @@ class SnakeMotionExplorer(ChoiceMixin, Explorer):
     The text under the figure gives the net displacement per cycle ``g(T)`` and checks
     ``g(nT) = g(T)^n``.
 
-    The motion is simulated with ``STEPS_PER_PERIOD = 128`` RKMK4 steps per cycle (error of
-    ``g(nT)`` below ``1e-8`` for the paper's gait and ``n <= 6``); trajectories are cached.
+    The motion is simulated with ``STEPS_PER_PERIOD = 128`` Magnus steps per cycle (error of
+    ``g(nT)`` below ``1e-12`` for the paper's gait and ``n <= 6``); trajectories are cached.
 
     ``model()`` returns ``gait``, ``cycles``, ``trajectory`` (or None), ``cycle_poses``
     (``SE2`` of batch ``(n + 1,)``), ``net`` (``(3,)``), ``power_error``

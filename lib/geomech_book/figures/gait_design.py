@@ -204,7 +204,7 @@ def motion_animation(gaits: dict, snake: KinematicSnake | None = None, frames: i
         snake: the snake (the paper's by default).
         frames: frames per cycle (``steps_per_period`` must be a multiple).
         dpi: resolution of the frames.
-        steps_per_period: RKMK4 steps of the simulations.
+        steps_per_period: steps per period of the simulations.
 
     Returns:
         ``(anim, fig)``; ``fig.data`` holds ``"trajectories"`` (label -> Trajectory), ``"frame_index"`` and

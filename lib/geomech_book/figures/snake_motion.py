@@ -1,6 +1,6 @@
 r"""Figures of the chapter "Simulating the snake's motion": the paper's Figures 13 and 14.
 
-Every function simulates with :meth:`~geomech.locomotion.snake.KinematicSnake.simulate` (RKMK4) and attaches
+Every function simulates with :meth:`~geomech.locomotion.snake.KinematicSnake.simulate` (Magnus, order 6) and attaches
 what it computed to the figure as ``fig.data`` for the tests. Both readings of the paper's
 phase are shown (:data:`geomech_book.figures.snake_gaits.PHASES`); the points 1-5 are the times
 ``0, T/4, T/2, 3T/4, T`` of one period (:func:`geomech.locomotion.connection_fields.gait_points`).
@@ -279,7 +279,7 @@ def crawl_animation(snake: KinematicSnake | None = None, gait: Gait | None = Non
         periods: cycles shown.
         frames_per_period: frames per cycle (``steps_per_period`` must be a multiple).
         dpi: resolution of the frames.
-        steps_per_period: RKMK4 steps per period.
+        steps_per_period: integrator steps per period.
 
     Returns:
         ``(anim, fig)``: a ``matplotlib.animation.FuncAnimation`` and its figure (closed);
