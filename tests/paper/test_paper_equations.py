@@ -246,6 +246,18 @@ def test_compare_decides_trigonometric_identities_exactly(monkeypatch):
                           ) == (True, "simplify", ())
 
 
+def test_the_reduction_modulo_sin2_plus_cos2_is_exact(monkeypatch):
+    """Higher powers reduce (sin^4 = (1 - cos^2)^2), and a reduction that is not 0 leaves the entry
+    to the numbers, which find a difference."""
+    th, b = paper.theta, paper.beta
+    monkeypatch.setattr(errata, "MAX_OPS_FOR_SIMPLIFY", -1)
+    monkeypatch.setattr(sp, "simplify", None)
+    assert errata.compare(sp.sin(th) ** 4 * sp.cos(b) ** 5, (1 - sp.cos(th) ** 2) ** 2 * (1 - sp.sin(b) ** 2) ** 2
+                          * sp.cos(b)) == (True, "simplify", ())
+    assert errata.compare(sp.Matrix([[sp.sin(th) ** 4, sp.sin(th) ** 2]]),
+                          sp.Matrix([[1 - sp.cos(th) ** 2, 1 - sp.cos(th) ** 2]])) == (False, "numeric", ("component 1",))
+
+
 def test_compare_falls_back_to_simplify_then_to_numbers(monkeypatch):
     """An identity outside step 1 (hyperbolic functions): simplify proves it, or numbers make it
     probable; 30 digits are needed here, as float64 would see a spurious difference."""
