@@ -199,7 +199,8 @@ def _magnus6(x1: np.ndarray, x2: np.ndarray, x3: np.ndarray, h) -> np.ndarray:
 
 def _bracket(xi: np.ndarray, eta: np.ndarray) -> np.ndarray:
     """:func:`geomech.se2.bracket` of checked twists (the components, without the checks)."""
-    return _bracket_components(xi, eta, np.broadcast_shapes(xi.shape, eta.shape)[:-1])
+    shape = xi.shape if xi.shape == eta.shape else np.broadcast_shapes(xi.shape, eta.shape)
+    return _bracket_components(xi, eta, shape[:-1])
 
 
 def compose_increments(g0: SE2, omegas) -> tuple[SE2, np.ndarray]:

@@ -84,6 +84,8 @@ _WEIGHTS = np.array([np.prod([xm / (xm - xj) for xm in _NODES if xm != xj]) for 
 # The sample times of a step of simulate, in units of the step: its start and the three
 # Gauss-Legendre nodes of magnus6_increments (the middle one the midpoint).
 _STAGES = np.concatenate([[0.0], GAUSS3_NODES])
+# Two Simpson steps minus one of twice the length, in units of h/6, on five samples h/2 apart.
+_FOURTH_DIFFERENCE = np.array([1.0, 4.0, 2.0, 4.0, 1.0]) - 2.0 * np.array([1.0, 0.0, 4.0, 0.0, 1.0])
 # The nine Chebyshev points of [0, 1], ends included: the nodes of a round of root location.
 _CHEBYSHEV = 0.5 - 0.5 * np.cos(np.pi * np.arange(9) / 8)
 
@@ -372,21 +374,20 @@ def _roots_from_samples(t, det, n, size, between, tol: float):
 
     Inverse interpolation (:func:`_inverse_interpolation`) through the eight samples around
     each bracket (three before it, three after, fewer at an end of ``t``), where ``D`` is
-    monotonic among them; the difference of the two values through seven of them (leaving out
-    the first or the last) estimates the error of either, more than that of all eight.
+    monotonic among them; the difference from the value through the first seven estimates the
+    error of the latter, more than that of all eight.
 
     Returns:
         ``(roots, numerator at the roots, size, found)``: like :func:`_locate_sign_changes`, and
         which brackets are done (error at most ``tol``, the root inside the bracket).
     """
-    window = np.clip(between - 3, 0, t.shape[0] - 8)[:, None] + np.arange(8)
+    window = np.minimum(np.maximum(between - 3, 0), t.shape[0] - 8)[:, None] + np.arange(8)
     d, tw = det[window], t[window]
-    rising = np.diff(d, axis=-1) > 0
+    rising = d[:, 1:] > d[:, :-1]
     with np.errstate(divide="ignore", invalid="ignore"):
         weights = _inverse_interpolation(d)
         root = (weights * tw).sum(axis=-1)
-        error = np.abs((_inverse_interpolation(d[:, :-1]) * tw[:, :-1]).sum(axis=-1)
-                       - (_inverse_interpolation(d[:, 1:]) * tw[:, 1:]).sum(axis=-1))
+        error = np.abs(root - (_inverse_interpolation(d[:, :-1]) * tw[:, :-1]).sum(axis=-1))
     found = (rising.all(axis=-1) | ~rising.any(axis=-1)) & (error <= tol) & (t[between] <= root) & (root <= t[between + 1])
     return root, np.einsum("kj,kji->ki", weights, n[window]), size[window].max(axis=-1), found
 
@@ -407,10 +408,10 @@ def _crossings(unit, gait, t: np.ndarray, det: np.ndarray, n: np.ndarray, size: 
     """
     s = np.where(np.abs(det) <= _ROUNDING, 0.0, np.sign(det))
     between = np.nonzero(s[:-1] * s[1:] < 0)[0]
-    on = np.nonzero((s[1:-1] == 0) & (s[:-2] * s[2:] < 0))[0] + 1
-    on = np.concatenate([[0] if s[0] == 0 else [], on, [len(s) - 1] if s[-1] == 0 else []]).astype(int)  # ends too
     times, ratio = [np.empty(0)], [np.empty(0)]
-    if on.size:
+    if not s.all():  # samples on D = 0
+        on = np.nonzero((s[1:-1] == 0) & (s[:-2] * s[2:] < 0))[0] + 1
+        on = np.concatenate([[0] if s[0] == 0 else [], on, [len(s) - 1] if s[-1] == 0 else []]).astype(int)  # ends too
         times.append(t[on]), ratio.append(np.linalg.norm(n[on], axis=-1) / size[on])
     if between.size and t.shape[0] >= 8:
         root, n_at, size_at, found = _roots_from_samples(t, det, n, size, between, 1e-13 * time_scale)
@@ -455,10 +456,9 @@ def _check_close_passes(t, xi, det, om, where: str) -> None:
         return
     j = np.nonzero(close)[0]
     h = t[2] - t[0]
-    x0, x1, x2, x3, x4 = (xi[4 * j + k] for k in range(5))
-    two_steps = h / 6.0 * (x0 + 4.0 * x1 + 2.0 * x2 + 4.0 * x3 + x4)
-    one_step = 2.0 * h / 6.0 * (x0 + 4.0 * x2 + x4)
-    error = np.linalg.norm(two_steps - one_step, axis=-1) / 15.0
+    # two Simpson steps h/6 (x0 + 4 x1 + 2 x2 + 4 x3 + x4) minus one, 2h/6 (x0 + 4 x2 + x4): a fourth difference
+    difference = h / 6.0 * np.einsum("k,jki->ji", _FOURTH_DIFFERENCE, xi[4 * j[:, None] + np.arange(5)])
+    error = np.linalg.norm(difference, axis=-1) / 15.0
     if error.sum() > _CLOSE_TOL * (1.0 + np.abs(om).sum()):
         k = j[int(np.argmax(error))]
         near = slice(4 * k, 4 * k + 5)
