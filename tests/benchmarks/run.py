@@ -217,13 +217,14 @@ def bench_snake(rep: Report, quick: bool):
         return snake.simulate(gait, steps_per_period=steps).g[-1].xy_theta()
 
     reference = final(1 << 15)
-    errors, chosen = {}, None
-    for m in (128, 256, 384, 512, 768, 1024, 2048):
-        errors[m] = float(np.max(np.abs(final(m) - reference)))
-        if errors[m] < 1e-12:
-            chosen = m
-            break
-    chosen = chosen or 2048
+    # Every step count of 64, 80, ..., 512 that brings the final pose within 1e-12; of those, the
+    # fastest (a coarse grid can cost more than a finer one: simulate then locates the crossings of
+    # D = 0 by extra evaluations instead of from its samples), as scipy's loosest tolerance is its fastest.
+    errors = {m: float(np.max(np.abs(final(m) - reference))) for m in range(64, 513, 16)}
+    accurate = [m for m, e in errors.items() if e < 1e-12] or [512]
+    trial = interleaved({m: (lambda m=m: snake.simulate(gait, steps_per_period=m)) for m in accurate},
+                        repeats=3 if quick else 5, loops={m: 10 for m in accurate})
+    chosen = min(accurate, key=lambda m: trial[m].wall)
     target_error = max(errors[chosen], 1e-13)
     fair = closed_form_rhs(gait)
     rhs_check = check_closed_form(snake, gait, fair)
@@ -233,7 +234,7 @@ def bench_snake(rep: Report, quick: bool):
     fns = {"geomech": lambda: snake.simulate(gait, steps_per_period=chosen),
            "scipy DOP853, eq. (119) in floats": lambda: _scipy_period(fair, gait.period, fair_tol, fair_tol * 1e-2),
            "scipy DOP853, geomech body_velocity": lambda: _scipy_period(slow, gait.period, slow_tol, slow_tol * 1e-2)}
-    samples = interleaved(fns, repeats=3 if quick else 7, settle=0.0)
+    samples = interleaved(fns, repeats=3 if quick else 7)
     ms = {k: samples[k].wall * 1e3 for k in fns}
     ratio = ms["scipy DOP853, eq. (119) in floats"] / ms["geomech"]
     rep.results["simulate"] = {"steps_per_period": chosen, "error": r4(errors[chosen]),
@@ -402,8 +403,8 @@ METHOD = (
     "jaxlie runs on jax's CPU backend in float64, jit-compiled, on inputs already on the device, timed to "
     "block_until_ready(), on every core. spatialmath (a Python loop over its SE2 class) and geomstats (matrix "
     "form: generic expm/logm) run on smaller batches, reported per element. Every peer's result is checked against "
-    "geomech's on the first 1000 elements, and only peers that agree count. The gait: the fewest steps per period "
-    "(of 128, 256, ..., 2048) whose final pose is within 1e-12 of a 32768-step reference, against scipy's "
+    "geomech's on the first 1000 elements, and only peers that agree count. The gait: the fastest of the step counts per period "
+    "(64, 80, ..., 512) whose final pose is within 1e-12 of a 32768-step reference, against scipy's "
     "solve_ivp (DOP853) at the loosest tolerance reaching the same error, its right-hand side the closed-form "
     "connection of paper eq. (119) written in plain floats (checked against geomech's snake.connection); scipy "
     "calling geomech's body_velocity at every step is reported beside it for information. Explorers: each control set to five "
