@@ -256,29 +256,14 @@ def bench_snake(rep: Report, quick: bool):
 
 
 # --------------------------------------------------------------------------- explorers
-def explorer_classes() -> dict:
-    import importlib
-    import pkgutil
-
-    from geomech_book import explorers
-    from geomech_book.explorers.base import Explorer
-
-    found = {}
-    for mod in pkgutil.iter_modules(explorers.__path__):
-        module = importlib.import_module(f"geomech_book.explorers.{mod.name}")
-        for obj in vars(module).values():
-            if (isinstance(obj, type) and issubclass(obj, Explorer) and obj is not Explorer
-                    and obj.__module__ == module.__name__ and obj.PARAMETERS):
-                found[f"{mod.name}.{obj.__name__}"] = obj
-    return found
-
-
 def bench_explorers(rep: Report, quick: bool):
     import matplotlib.pyplot as plt
 
+    from geomech_book.explorers import all_explorers
+
     rows = {}
     repeats = 3 if quick else 5
-    for key, cls in sorted(explorer_classes().items()):
+    for key, cls in all_explorers().items():
         print(f"explorer {key}", flush=True)
         ex = cls()
         change, rebuild = [], []

@@ -4,7 +4,7 @@ Organised by kind of value: a number out of a slider's range is clamped with a v
 message (the constructor and ``set()`` give the same one); NaN, infinities, None, strings,
 bools, complex numbers and arrays raise one clear message naming the parameter, from the
 constructor, from ``set()`` and from a control's ``value``, and leave the explorer as it was.
-A new explorer joins these tests by adding itself to ``EXPLORERS``.
+Every explorer of :func:`geomech_book.explorers.all_explorers` takes part.
 """
 
 from __future__ import annotations
@@ -16,25 +16,11 @@ matplotlib.use("Agg")
 import numpy as np
 import pytest
 
-from geomech_book.explorers.actions import ActionsExplorer
-from geomech_book.explorers.adjoint import SpatialVelocityExplorer
-from geomech_book.explorers.app import SnakeApp
-from geomech_book.explorers.exponential import ExpSeriesExplorer, SubgroupExplorer
-from geomech_book.explorers.lifted import LiftedActionsExplorer
-from geomech_book.explorers.manifolds import ArmTorusExplorer, TorusCurveExplorer
-from geomech_book.explorers.snake_connection import SnakeVelocityExplorer
-from geomech_book.explorers.snake_frames import SnakeFramesExplorer
-from geomech_book.explorers.snake_gaits import SnakeGaitExplorer
-from geomech_book.explorers.snake_motion import SnakeMotionExplorer
-from geomech_book.explorers.beyond_paper import ConventionsExplorer
-from geomech_book.explorers.coordinate_choice import FrameChoiceExplorer
-from geomech_book.explorers.gait_design import GaitDesignExplorer
-from geomech_book.explorers.longer_snakes import LongerSnakeExplorer
+from geomech_book.explorers import all_explorers
 
-EXPLORERS = [ActionsExplorer, SpatialVelocityExplorer, ExpSeriesExplorer, SubgroupExplorer,
-             LiftedActionsExplorer, ArmTorusExplorer, TorusCurveExplorer, SnakeVelocityExplorer,
-             SnakeFramesExplorer, SnakeGaitExplorer, SnakeMotionExplorer, SnakeApp, ConventionsExplorer,
-             FrameChoiceExplorer, GaitDesignExplorer, LongerSnakeExplorer]
+#: Every explorer of the chapters (a new one joins by itself).
+EXPLORERS = list(all_explorers().values())
+
 
 #: Values that are not a finite real number, by kind.
 BAD_VALUES = {

@@ -310,4 +310,5 @@ class TorusCurveExplorer(Explorer):
         A = arrow_polyline(P, k * T, _torus_normals(m["coordinates"]))
         a["arrow"].set_data_3d(A[:, 0], A[:, 1], A[:, 2])
         self.axes["torus"].set_title(
-            f"torus: d/dt E(x(t)) = DE x′(t) = ({T[0]:.2f}, {T[1]:.2f}, {T[2]:.2f})", fontsize=12)
+            f"torus: d/dt E(x(t)) = DE x′(t) = ({T[0]:.2f}, {T[1]:.2f}, {T[2]:.2f})", fontsize=12,
+            y=1.0)  # a fixed place: a 3-D axes left out of a draw would move an automatic one (blitting)
