@@ -262,12 +262,11 @@ def _unit_snake(snake: KinematicSnake) -> KinematicSnake:
 def _ratio(unit: KinematicSnake, gait: Gait, t: np.ndarray, where: str):
     """``(alpha, alpha_dot, numerator alpha_dot, D, |numerator| |alpha_dot|)`` at times ``t``.
 
-    The numerator and ``D`` of :meth:`~geomech.locomotion.snake.KinematicSnake.connection_parts`
-    of the unit snake (length scale 1, so without rescaling), for checked samples.
+    The numerator and ``D`` are :meth:`~geomech.locomotion.snake.KinematicSnake.connection_parts`
+    of the unit snake (length scale 1).
     """
     a, ad = _gait_samples(gait, t, unit.n_joints, where)
-    columns, alpha_rows, det = unit._unit_parts(a, where)
-    num = np.stack(unit._numerator(columns, alpha_rows), axis=-2)
+    num, det = unit.connection_parts(a)
     size = np.sqrt(np.einsum("kij,kij->k", num, num) * np.einsum("kj,kj->k", ad, ad)) + 1e-300
     return a, ad, np.einsum("kij,kj->ki", num, ad), det, size
 
