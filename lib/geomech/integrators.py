@@ -16,9 +16,8 @@ by the exact ``SE2.exp`` at each step, is the Runge-Kutta-Munthe-Kaas method RKM
 Because ``xi`` does not depend on ``g``, the increment of a step is also a plain integral
 formula in the samples of ``xi``, with no ``J_r^-1`` to evaluate: the Magnus expansion
 (Picard iteration of the equation above), truncated and its integrals replaced by
-Gauss-Legendre quadrature, gives :func:`magnus4_increments` (two nodes, order 4) and
-:func:`magnus6_increments` (three nodes, order 6), which :func:`geomech.locomotion.reconstruction.simulate`
-uses.
+Gauss-Legendre quadrature, gives :func:`magnus6_increments` (three nodes, order 6), which
+:func:`geomech.locomotion.reconstruction.simulate` uses.
 
 The first-order Lie-Euler method ``g_{n+1} = g_n exp(h xi(t_n))`` (:func:`lie_euler`) stays on
 the group too; RKMK4 (:func:`integrate_body_velocity`) has order 4. Both take the body
@@ -38,12 +37,9 @@ import numpy as np
 from geomech.validation import as_array, broadcast_batch, positive_integer, real_number, require_se2
 from geomech.se2 import SE2, _bracket_components, _no_overflow, _pairwise_scan, bracket, right_jacobian_inverse
 
-__all__ = ["rkmk4_increments", "magnus4_increments", "magnus6_increments", "GAUSS2_NODES", "GAUSS3_NODES",
+__all__ = ["rkmk4_increments", "magnus6_increments", "GAUSS3_NODES",
            "compose_increments", "integrate_body_velocity", "lie_euler"]
 
-#: The two Gauss-Legendre nodes of ``[0, 1]``, ``1/2 -+ sqrt(3)/6``: :func:`magnus4_increments`
-#: samples ``xi`` at ``t_n + c h`` for these ``c``.
-GAUSS2_NODES = 0.5 + np.sqrt(3.0) / 6.0 * np.array([-1.0, 1.0])
 #: The three Gauss-Legendre nodes of ``[0, 1]``, ``1/2 - sqrt(15)/10, 1/2, 1/2 + sqrt(15)/10``
 #: (:func:`magnus6_increments`).
 GAUSS3_NODES = 0.5 + np.sqrt(15.0) / 10.0 * np.array([-1.0, 0.0, 1.0])
@@ -98,50 +94,6 @@ def _checked_samples(samples: dict, h, where: str):
     return arrays, h[..., None]
 
 
-def magnus4_increments(xi_1, xi_2, h) -> np.ndarray:
-    r"""One fourth-order Magnus step per row, from ``xi`` at the two Gauss-Legendre nodes of the step.
-
-    With ``xi_1 = xi(t_n + c_1 h)``, ``xi_2 = xi(t_n + c_2 h)``, ``c = 1/2 -+ sqrt(3)/6``
-    (:data:`GAUSS2_NODES`), the increment with ``g(t_n + h) = g(t_n) exp(Omega)`` is::
-
-        Omega = h/2 (xi_1 + xi_2) + sqrt(3)/12 h^2 [xi_1, xi_2]        (local error O(h^5))
-
-    ``[., .]`` is :func:`geomech.se2.bracket`. Derivation: Picard iteration of
-    ``Omega_dot = xi + 1/2 [Omega, xi] + ...`` from ``Omega(0) = 0`` gives the Magnus series::
-
-        Omega(h) = int_0^h xi dt + 1/2 int_0^h [int_0^t xi ds, xi(t)] dt + (two brackets and more).
-
-    Expand about the midpoint, ``xi(t_n + h/2 + tau) = a + b tau + c tau^2 + O(tau^3)``. The
-    first integral is ``h a + h^3/12 c + O(h^5)`` (odd powers of ``tau`` integrate to zero); in
-    the second, ``int_0^t xi ds = a t + b (t^2 - h t)/2 + ...`` and the bracket with
-    ``xi(t) = a + b (t - h/2) + ...`` is ``[a, b] t^2/2 + O(t^3)``, so the term is
-    ``h^3/12 [a, b] + O(h^4)``; the terms with two brackets start with ``[a, [a, a]] = 0``.
-    Since the method is symmetric in time its local error is odd, ``O(h^5)``, and::
-
-        Omega(h) = h a + h^3/12 c + h^3/12 [a, b] + O(h^5).
-
-    At the Gauss nodes ``xi_{1,2} = a -+ sqrt(3)/6 h b + h^2/12 c + ...``, so ``h/2 (xi_1 + xi_2)
-    = h a + h^3/12 c + O(h^5)`` (two-point Gauss quadrature) and ``[xi_1, xi_2] = sqrt(3)/3 h [a, b]
-    + O(h^3)``: the bracket term needs the factor ``sqrt(3)/12 h^2``. The sign is that of
-    ``g_dot = g hat(xi)`` (the body velocity acting on the right); for ``Y_dot = A Y`` every
-    bracket is reversed (:func:`magnus6_increments`).
-
-    Args:
-        xi_1, xi_2: ``xi`` at the two nodes, shapes ``(..., 3)``.
-        h: step sizes, scalar or shape ``(...)``.
-
-    Returns:
-        ``Omega``, shape ``(..., 3)``.
-
-    Example:
-        >>> xi = np.array([1.0, 0.0, 0.5])
-        >>> magnus4_increments(xi, xi, 0.1)         # a constant twist: exactly h xi
-        array([0.1 , 0.  , 0.05])
-    """
-    (x1, x2), h = _checked_samples({"xi_1": xi_1, "xi_2": xi_2}, h, "magnus4_increments")
-    return 0.5 * h * (x1 + x2) + np.sqrt(3.0) / 12.0 * h * h * bracket(x1, x2)
-
-
 def magnus6_increments(xi_1, xi_2, xi_3, h) -> np.ndarray:
     r"""One sixth-order Magnus step per row, from ``xi`` at the three Gauss-Legendre nodes of the step.
 
@@ -153,22 +105,28 @@ def magnus6_increments(xi_1, xi_2, xi_3, h) -> np.ndarray:
         C1 = [a2, a1],   C2 = -1/60 [2 a3 + C1, a1]
         Omega = a1 + a3/12 + 1/240 [a2 + C2, -20 a1 - a3 + C1]
 
-    Derivation. With ``xi(t_n + h/2 + tau) = b_1 + b_2 tau + b_3 tau^2 + ...`` the
-    combinations are ``a_k = h^k b_k + O(h^{k+2})``: ``a1`` is ``h`` times the midpoint value,
-    ``a2`` and ``a3`` are scaled first and second differences over the nodes
+    Derivation. Picard iteration of ``Omega_dot = xi + 1/2 [Omega, xi] + ...`` from
+    ``Omega(0) = 0`` gives the Magnus series::
+
+        Omega(h) = int_0^h xi dt + 1/2 int_0^h [int_0^t xi ds, xi(t)] dt + (two brackets and more).
+
+    Expand about the midpoint, ``xi(t_n + h/2 + tau) = b_1 + b_2 tau + b_3 tau^2 + ...``. The
+    combinations above are ``a_k = h^k b_k + O(h^{k+2})``: ``a1`` is ``h`` times the midpoint
+    value, ``a2`` and ``a3`` scaled first and second differences over the nodes
     ``+-sqrt(15)/10 h``, and ``a1 + a3/12 = h/18 (5 xi_1 + 8 xi_2 + 5 xi_3)`` is three-point
-    Gauss quadrature of ``int xi dt``, exact for polynomials of degree 5. The Magnus series of
-    :func:`magnus4_increments`, now carried to three brackets with the Taylor polynomial of
-    ``xi``, is to ``O(h^7)`` that integral plus brackets of ``a1, a2, a3``; Blanes, Casas and
-    Ros (BIT 40, 2000) and Blanes, Casas, Oteo and Ros (Phys. Rep. 470, 2009) collect them
-    into the nested form above, written there for ``Y_dot = A Y``.
-    For ``g_dot = g hat(xi)``: ``(g^-1)_dot = -hat(xi) g^-1`` is of that form with
-    ``A = -hat(xi)``, and ``g(t_n + h) = g(t_n) exp(-Omega_A)``; a term of ``Omega_A`` with ``k``
-    brackets has ``k + 1`` factors ``A = -xi``, so ``-Omega_A`` keeps its terms with an even
-    number of brackets and changes the sign of the others: every bracket is reversed,
-    which is the form above. (The same rule turns the published fourth-order
-    ``-sqrt(3)/12 h^2 [A_1, A_2]`` into :func:`magnus4_increments`' ``+``.) The order 6 and the
-    sign are tested (``tests/geomech/test_magnus.py``).
+    Gauss quadrature of the first integral, exact for polynomials of degree 5. To fourth order
+    the single bracket is ``h^3/12 [b_1, b_2]`` (with ``int_0^t xi ds = b_1 t + ...`` the
+    integrand is ``[b_1, b_2] t^2/2 + O(t^3)``) and the double brackets start with
+    ``[b_1, [b_1, b_1]] = 0``; carried to ``O(h^7)`` with the Taylor polynomial of ``xi``, the
+    terms are brackets of ``a1, a2, a3`` that Blanes, Casas and Ros (BIT 40, 2000) and Blanes,
+    Casas, Oteo and Ros (Phys. Rep. 470, 2009) collect into the nested form above, written
+    there for ``Y_dot = A Y``. For ``g_dot = g hat(xi)``: ``(g^-1)_dot = -hat(xi) g^-1`` is of
+    that form with ``A = -hat(xi)``, and ``g(t_n + h) = g(t_n) exp(-Omega_A)``; a term of
+    ``Omega_A`` with ``k`` brackets has ``k + 1`` factors ``A = -xi``, so ``-Omega_A`` keeps its
+    terms with an even number of brackets and changes the sign of the others: every bracket is
+    reversed, which is the form above. The order 6 and the sign are tested
+    (``tests/geomech/test_magnus.py``, which also shows the fourth-order method with two nodes
+    dropping to order 2 when its bracket has the sign of ``Y_dot = A Y``).
 
     Args:
         xi_1, xi_2, xi_3: ``xi`` at the three nodes, shapes ``(..., 3)``.
@@ -218,7 +176,7 @@ def compose_increments(g0: SE2, omegas) -> tuple[SE2, np.ndarray]:
         ``(g, theta)``: an ``SE2`` of batch shape ``(M + 1,)`` and the *unwrapped* heading
         ``theta_n = theta_0 + sum_k omega_k``, shape ``(M + 1,)``.
     """
-    _require_single_pose(g0, "compose_increments")
+    require_se2(g0, "g0", single=True, where="compose_increments")
     om = as_array(omegas, "omegas", (3,), where="compose_increments")
     if om.ndim != 2:
         raise ValueError(f"compose_increments: argument 'omegas' must have shape (M, 3), got {om.shape}")
@@ -230,13 +188,6 @@ def _compose(g0: SE2, om: np.ndarray) -> tuple[SE2, np.ndarray]:
     g = SE2.cumprod(SE2.concatenate([g0.reshape(1), SE2.exp(om)]))
     theta = g0.rotation_angle() + np.concatenate([[0.0], _pairwise_scan(om[:, 2], np.add)])
     return g, theta
-
-
-def _require_single_pose(g0, where: str) -> SE2:
-    require_se2(g0, "g0", where=where)
-    if g0.batch_shape != ():
-        raise ValueError(f"{where}: argument 'g0' must be a single SE2 (batch shape ()), got batch shape {g0.batch_shape}")
-    return g0
 
 
 def _uniform_grid(t0, t1, steps, where: str) -> np.ndarray:
@@ -290,7 +241,7 @@ def integrate_body_velocity(xi_fun, t0: float, t1: float, steps: int, g0: SE2 | 
     if method not in ("rkmk4", "magnus6"):
         raise ValueError(f"{where}: argument 'method' must be 'rkmk4' or 'magnus6', got {method!r}")
     t_all = _uniform_grid(t0, t1, 2 * positive_integer(steps, "steps", where=where), where)  # every half step
-    g0 = SE2.identity() if g0 is None else _require_single_pose(g0, where)
+    g0 = SE2.identity() if g0 is None else require_se2(g0, "g0", single=True, where=where)
     t, h = t_all[0::2], t_all[2] - t_all[0]
     if method == "rkmk4":
         xi = _sample_body_velocity(xi_fun, t_all, where)  # at increasing times: nodes even, midpoints odd
@@ -328,6 +279,6 @@ def lie_euler(xi_fun, t0: float, t1: float, steps: int, g0: SE2 | None = None):
     """
     where = "lie_euler"
     t = _uniform_grid(t0, t1, steps, where)
-    g0 = SE2.identity() if g0 is None else _require_single_pose(g0, where)
+    g0 = SE2.identity() if g0 is None else require_se2(g0, "g0", single=True, where=where)
     xi = _sample_body_velocity(xi_fun, t[:-1], where)
     return (t,) + compose_increments(g0, np.diff(t)[:, None] * xi)

@@ -35,22 +35,9 @@ import numbers
 import numpy as np
 
 __all__ = [
-    "as_array",
-    "broadcast_batch",
-    "check_finite",
-    "is_real_number",
-    "require_instance",
-    "require_se2",
-    "require_snake",
-    "require_gait",
-    "real_number",
-    "positive_number",
-    "tolerance",
-    "step_size",
-    "MIN_RELATIVE_STEP",
-    "positive_integer",
-    "require_callable",
-    "callback_result",
+    "as_array", "broadcast_batch", "check_finite", "is_real_number", "require_instance", "require_se2",
+    "require_snake", "require_gait", "real_number", "positive_number", "tolerance", "step_size",
+    "MIN_RELATIVE_STEP", "positive_integer", "require_callable", "callback_result",
 ]
 
 _FLOAT64 = np.dtype(np.float64)
@@ -204,11 +191,16 @@ def require_instance(value, cls, name: str, *, where: str = ""):
     return value
 
 
-def require_se2(value, name: str, *, where: str = ""):
-    """Return ``value`` if it is an :class:`geomech.se2.SE2`; otherwise raise ``TypeError`` naming it."""
+def require_se2(value, name: str, *, single: bool = False, where: str = ""):
+    """Return ``value`` if it is an :class:`geomech.se2.SE2` (``TypeError`` naming it if not), and if
+    ``single``, one pose (batch shape ``()``; ``ValueError`` if not)."""
     from geomech.se2 import SE2  # se2 imports this module
 
-    return require_instance(value, SE2, name, where=where)
+    require_instance(value, SE2, name, where=where)
+    if single and value.batch_shape != ():
+        raise ValueError(f"{_prefix(where)}argument {name!r} must be a single SE2 (batch shape ()), "
+                         f"got batch shape {value.batch_shape}")
+    return value
 
 
 def require_snake(value, name: str = "snake", *, n_joints: int | None = None, connection: bool = True,

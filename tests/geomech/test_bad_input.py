@@ -128,8 +128,6 @@ TWIST_ENTRIES = [  # arguments of shape (..., 3)
     Entry("rkmk4_increments", "xi_start", lambda v: integrators.rkmk4_increments(v, XI, XI, 0.1)),
     Entry("rkmk4_increments", "xi_mid", lambda v: integrators.rkmk4_increments(XI, v, XI, 0.1)),
     Entry("rkmk4_increments", "xi_end", lambda v: integrators.rkmk4_increments(XI, XI, v, 0.1)),
-    Entry("magnus4_increments", "xi_1", lambda v: integrators.magnus4_increments(v, XI, 0.1)),
-    Entry("magnus4_increments", "xi_2", lambda v: integrators.magnus4_increments(XI, v, 0.1)),
     Entry("magnus6_increments", "xi_1", lambda v: integrators.magnus6_increments(v, XI, XI, 0.1)),
     Entry("magnus6_increments", "xi_2", lambda v: integrators.magnus6_increments(XI, v, XI, 0.1)),
     Entry("magnus6_increments", "xi_3", lambda v: integrators.magnus6_increments(XI, XI, v, 0.1)),

@@ -11,6 +11,13 @@ from geomech.locomotion.reconstruction import body_velocity_along
 
 PAPER = geomech.KinematicSnake.paper()
 ETA, ZETA = np.array([1.0, -0.5, 2.0]), np.array([0.3, 0.8, -1.3])
+GAUSS2_NODES = 0.5 + np.sqrt(3.0) / 6.0 * np.array([-1.0, 1.0])  # for the fourth-order method, written out here
+
+
+def _magnus4(xi_1, xi_2, h, sign=1.0):
+    """The fourth-order Magnus step on two Gauss nodes, h/2 (xi_1 + xi_2) + sqrt(3)/12 h^2 [xi_1, xi_2]
+    (the sign of the bracket term is that of g_dot = g hat(xi); ``sign=-1`` gives the Y_dot = A Y form)."""
+    return 0.5 * h * (xi_1 + xi_2) + sign * np.sqrt(3.0) / 12.0 * h * h * geomech.bracket(xi_1, xi_2)
 
 
 def _xi_exact(t):
@@ -25,12 +32,10 @@ def _g_exact(t):
 def _magnus(order, xi_fun, t1, steps, sign=1.0):
     """g(t1) from the identity by Magnus steps; ``sign`` multiplies the bracket terms (-1: the Y_dot = A Y form)."""
     h = t1 / steps
-    nodes = integrators.GAUSS2_NODES if order == 4 else integrators.GAUSS3_NODES
+    nodes = GAUSS2_NODES if order == 4 else integrators.GAUSS3_NODES
     xi = [xi_fun(h * (np.arange(steps) + c)) for c in nodes]
     if order == 4:
-        om = 0.5 * h * (xi[0] + xi[1]) + sign * np.sqrt(3.0) / 12.0 * h * h * geomech.bracket(xi[0], xi[1])
-        if sign == 1.0:
-            np.testing.assert_array_equal(om, integrators.magnus4_increments(xi[0], xi[1], h))
+        om = _magnus4(xi[0], xi[1], h, sign)
     else:
         assert sign == 1.0
         om = integrators.magnus6_increments(*xi, h)
@@ -63,9 +68,9 @@ def test_one_step_matches_the_logarithm_of_the_exact_step():
     for order, ratio in ((4, 32.0), (6, 128.0)):
         errors = []
         for h in (0.1, 0.05):
-            nodes = integrators.GAUSS2_NODES if order == 4 else integrators.GAUSS3_NODES
+            nodes = GAUSS2_NODES if order == 4 else integrators.GAUSS3_NODES
             xi = [_xi_exact(np.array([c * h])) for c in nodes]
-            om = (integrators.magnus4_increments if order == 4 else integrators.magnus6_increments)(*xi, h)
+            om = (_magnus4 if order == 4 else integrators.magnus6_increments)(*xi, h)
             errors.append(np.abs(om[0] - _g_exact(h).log()).max())
         assert ratio / 1.5 < errors[0] / errors[1] < ratio * 1.5, (order, errors)
 
@@ -73,7 +78,7 @@ def test_one_step_matches_the_logarithm_of_the_exact_step():
 def test_constant_twists_and_broadcasting():
     xi = np.array([[0.4, -0.2, 1.5], [1.0, 0.0, -0.3]])
     np.testing.assert_allclose(integrators.magnus6_increments(xi, xi, xi, 0.5), 0.5 * xi, rtol=1e-15)
-    np.testing.assert_allclose(integrators.magnus4_increments(xi, xi, [0.5, 2.0]), [[0.5], [2.0]] * xi, rtol=1e-15)
+    np.testing.assert_allclose(integrators.magnus6_increments(xi, xi, xi, [0.5, 2.0]), [[0.5], [2.0]] * xi, rtol=1e-15)
     one = integrators.magnus6_increments(xi[0], xi, xi, 0.5)  # batch shapes () and (2,) broadcast
     assert one.shape == (2, 3)
     with pytest.raises(ValueError, match=r"magnus6_increments: batch shapes do not broadcast"):

@@ -22,11 +22,7 @@ from __future__ import annotations
 
 from geomech.locomotion.gaits import EllipseGait, FourierGait, FunctionGait, Gait, paper_gait, serpenoid_gait
 from geomech.locomotion.hatton import (
-    connection_from_hatton,
-    connection_to_hatton,
-    link_index_to_hatton,
-    shape_from_hatton,
-    shape_to_hatton,
+    connection_from_hatton, connection_to_hatton, link_index_to_hatton, shape_from_hatton, shape_to_hatton,
 )
 from geomech.locomotion.snake import KinematicSnake
 from geomech.locomotion.reconstruction import GaitCheck, Trajectory, check_gait, simulate
@@ -37,26 +33,9 @@ from geomech.locomotion.gait_design import (OBJECTIVES, GaitDesign, default_star
 from geomech.locomotion import body_frames, gait_design, connection_fields, gaits, hatton, reconstruction, snake
 
 __all__ = [
-    "KinematicSnake",
-    "Trajectory",
-    "simulate",
-    "check_gait",
-    "GaitCheck",
+    "KinematicSnake", "Trajectory", "simulate", "check_gait", "GaitCheck",
     *gaits.__all__,  # Gait, FourierGait, EllipseGait, FunctionGait, paper_gait, serpenoid_gait
-    "shape_to_hatton",
-    "shape_from_hatton",
-    "connection_to_hatton",
-    "connection_from_hatton",
-    "link_index_to_hatton",
-    "centroid_frame",
-    "connection_in_frame",
-    "frame_velocity",
-    "PolynomialFrame",
-    "minimum_perturbation_frame",
-    "design_gait",
-    "default_start",
-    "GaitDesign",
-    "first_order_objective",
-    "path_length",
-    "OBJECTIVES",
+    *hatton.__all__,  # shape_to_hatton, shape_from_hatton, connection_to_hatton, ..., link_index_to_hatton
+    "centroid_frame", "connection_in_frame", "frame_velocity", "PolynomialFrame", "minimum_perturbation_frame",
+    "design_gait", "default_start", "GaitDesign", "first_order_objective", "path_length", "OBJECTIVES",
 ]

@@ -69,28 +69,10 @@ from geomech.locomotion.reconstruction import Trajectory
 from geomech.locomotion.snake import KinematicSnake
 
 __all__ = [
-    "COMPONENTS",
-    "component_index",
-    "shape_grid",
-    "connection_field",
-    "connection_jacobian",
-    "curvature",
-    "height_functions",
-    "lie_bracket_term",
-    "total_lie_bracket",
-    "field_arrows",
-    "gait_points",
-    "gait_curve",
-    "signed_area",
-    "winding_numbers",
-    "enclosed_integral",
-    "distance_to_singular_set",
-    "field_alignment",
-    "velocity_zeros",
-    "line_integrals",
-    "magnus_second_order",
-    "excised_height_integrals",
-    "StokesComparison",
+    "COMPONENTS", "component_index", "shape_grid", "connection_field", "connection_jacobian", "curvature",
+    "height_functions", "lie_bracket_term", "total_lie_bracket", "field_arrows", "gait_points", "gait_curve",
+    "signed_area", "winding_numbers", "enclosed_integral", "distance_to_singular_set", "field_alignment",
+    "velocity_zeros", "line_integrals", "magnus_second_order", "excised_height_integrals", "StokesComparison",
     "stokes_comparison",
 ]
 

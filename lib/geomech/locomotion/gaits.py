@@ -33,12 +33,7 @@ import numpy as np
 from geomech.validation import as_array, positive_integer, positive_number, real_number
 
 __all__ = [
-    "Gait",
-    "FourierGait",
-    "EllipseGait",
-    "FunctionGait",
-    "paper_gait",
-    "serpenoid_gait",
+    "Gait", "FourierGait", "EllipseGait", "FunctionGait", "paper_gait", "serpenoid_gait",
 ]
 
 

@@ -27,10 +27,7 @@ import numpy as np
 from geomech.validation import as_array
 
 __all__ = [
-    "link_index_to_hatton",
-    "shape_to_hatton",
-    "shape_from_hatton",
-    "connection_to_hatton",
+    "link_index_to_hatton", "shape_to_hatton", "shape_from_hatton", "connection_to_hatton",
     "connection_from_hatton",
 ]
 

@@ -44,12 +44,7 @@ import math
 import numpy as np
 
 from geomech.validation import (
-    as_array,
-    is_real_number,
-    positive_integer,
-    positive_number,
-    require_instance,
-    require_se2,
+    as_array, is_real_number, positive_integer, positive_number, require_instance, require_se2,
 )
 from geomech.integrators import GAUSS3_NODES, _compose, _magnus6
 from geomech.locomotion.gaits import Gait
@@ -598,9 +593,7 @@ def simulate(snake: KinematicSnake, gait: Gait, periods=1, steps_per_period: int
     """
     where = "simulate"
     _check_model(snake, gait, where)
-    g0 = SE2.identity() if g0 is None else require_se2(g0, "g0", where=where)
-    if g0.batch_shape != ():
-        raise ValueError(f"{where}: argument 'g0' must be a single SE2 (batch shape ()), got {g0.batch_shape}")
+    g0 = SE2.identity() if g0 is None else require_se2(g0, "g0", single=True, where=where)
     t0, duration, steps, n_periods, steps_per_period = _time_grid(
         gait, periods, steps_per_period, t0, duration, steps, where)
     h = duration / steps

@@ -27,28 +27,10 @@ import sympy as sp
 from geomech import symbolic
 
 __all__ = [
-    "L",
-    "alpha1",
-    "alpha2",
-    "x",
-    "y",
-    "theta",
-    "xi_x",
-    "xi_y",
-    "xi_theta",
-    "alphadot1",
-    "alphadot2",
-    "velocity_vector",
-    "relative_joint",
-    "frames",
-    "frame_jacobians",
-    "body_jacobians",
-    "body_jacobians_by_differentiation",
-    "pfaffian",
-    "constraint_determinant",
-    "determinant_factorization",
-    "connection_parts",
-    "connection",
+    "L", "alpha1", "alpha2", "x", "y", "theta", "xi_x", "xi_y", "xi_theta", "alphadot1", "alphadot2",
+    "velocity_vector", "relative_joint", "frames", "frame_jacobians", "body_jacobians",
+    "body_jacobians_by_differentiation", "pfaffian", "constraint_determinant", "determinant_factorization",
+    "connection_parts", "connection",
 ]
 
 #: The length ``L`` of each link (paper Section 3.1).
