@@ -294,12 +294,14 @@ class SE2:
             array([0.63661977, 0.63661977, 1.57079633])
         """
         xi = as_array(xi, "xi", (3,), where="SE2.exp")
-        i_half = 0.5j * xi[..., 2]  # i h, with h = omega / 2
-        rotor_half = np.exp(i_half)  # e^{i h} = cos h + i sin h
-        v = _as_complex_pairs(xi[..., :2])[..., 0]  # v_x + i v_y
+        # ``[()]`` reads the 0-d array of one twist as a number (numpy's arithmetic on numbers
+        # costs a fraction of that on 0-d arrays); a batch stays the array it is
+        half = 0.5 * xi[..., 2][()]  # h = omega / 2
+        rotor_half = np.exp(1j * half)  # e^{i h} = cos h + i sin h
+        v = _as_complex_pairs(xi[..., :2])[..., 0][()]  # v_x + i v_y
         z = np.empty(xi.shape[:-1] + (2,), np.complex128)
         z[..., 0] = rotor_half * rotor_half  # r = e^{i omega}
-        np.multiply(_sin_over(i_half.imag, rotor_half.imag) * rotor_half, v, out=z[..., 1])  # t = (sin(h)/h) e^{i h} v
+        z[..., 1] = _sin_over(half, rotor_half.imag) * rotor_half * v  # t = (sin(h)/h) e^{i h} v
         return _wrap(z)
 
     # ------------------------------------------------------------------ batches: stack, join, reshape, compose
