@@ -24,6 +24,7 @@ __all__ = [
     "sphere_mesh",
     "style_3d",
     "add_3d_axes",
+    "sort_facets_fast",
 ]
 
 
@@ -80,6 +81,74 @@ def sphere_mesh(n_lon: int = 48, n_lat: int = 24, lat_range=(-90.0, 90.0), radiu
     lat = np.linspace(np.radians(lat_range[0]), np.radians(lat_range[1]), n_lat + 1)
     LON, LAT = np.meshgrid(lon, lat)
     return (radius * np.cos(LAT) * np.cos(LON), radius * np.cos(LAT) * np.sin(LON), radius * np.sin(LAT))
+
+
+def _depth_sorted_quads(coll):
+    """``Poly3DCollection.do_3d_projection`` for facets of one length, with plain numpy.
+
+    mplot3d sorts the facets one by one through masked arrays (about 0.1 s for the 648 facets
+    of the torus, at every draw); this does the same sort on ``(facets, corners)`` arrays
+    (stable, furthest first, as ``sorted(..., reverse=True)``), and keeps the result while the
+    view and the facets stay the same (an animation with a fixed view redraws the same
+    surface at every frame). Returns the same value as mplot3d's method.
+    """
+    from matplotlib.collections import PolyCollection
+    from mpl_toolkits.mplot3d import proj3d
+
+    M = coll.axes.M
+    key = (coll._vec, coll._facecolor3d, coll._edgecolor3d, coll._zsortfunc)
+    cache = getattr(coll, "_depth_sort_cache", None)
+    if cache is not None and all(a is b for a, b in zip(cache[0], key)) and np.array_equal(cache[1], M):
+        return cache[2]
+    txs, tys, tzs = proj3d._proj_transform_vec(coll._vec, M)
+    n = len(coll._segslices)
+    xs, ys, zs = (np.asarray(t).reshape(n, -1) for t in (txs, tys, tzs))
+    cface = coll._facecolor3d
+    cedge = coll._edgecolor3d
+    if len(cface) != n:
+        cface = cface.repeat(n, axis=0)
+    if len(cedge) != n:
+        cedge = cface if len(cedge) == 0 else cedge.repeat(n, axis=0)
+    order = np.argsort(-coll._zsortfunc(zs, axis=1), kind="stable")
+    PolyCollection.set_verts(coll, np.stack([xs, ys], axis=-1)[order], coll._closed)
+    coll._facecolors2d = cface[order]
+    coll._edgecolors2d = cedge[order] if len(coll._edgecolor3d) == len(cface) else coll._edgecolor3d
+    if coll._sort_zpos is not None:
+        z = proj3d._proj_transform_vec(np.array([[0], [0], [coll._sort_zpos], [1]]), M)[2][0]
+    else:
+        z = np.min(tzs) if tzs.size else np.nan
+    coll._depth_sort_cache = (key, M.copy(), z)
+    return z
+
+
+_FAST_CLASSES: dict = {}
+
+
+def _fast_class(cls):
+    """``cls`` (a ``Poly3DCollection`` class) with :func:`_depth_sorted_quads` as its projection."""
+    if cls not in _FAST_CLASSES:
+        def do_3d_projection(self):
+            if (self._A is not None or self._axlim_clip or self._codes3d is not None
+                    or len({sl.stop - sl.start for sl in self._segslices}) != 1):
+                return cls.do_3d_projection(self)   # colour-mapped, clipped or mixed facets: mplot3d's own
+            return _depth_sorted_quads(self)
+
+        _FAST_CLASSES[cls] = type("DepthSorted" + cls.__name__, (cls,), {"do_3d_projection": do_3d_projection})
+        _FAST_CLASSES[_FAST_CLASSES[cls]] = _FAST_CLASSES[cls]
+    return _FAST_CLASSES[cls]
+
+
+def sort_facets_fast(surface):
+    """Make a surface of ``plot_surface`` depth-sort its facets with plain numpy, and only
+    when the view changes (:func:`_depth_sorted_quads`): the same picture, drawn ~0.1 s
+    sooner each time for the torus. Returns ``surface``."""
+    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+
+    if not isinstance(surface, Poly3DCollection):
+        raise TypeError(f"sort_facets_fast: argument 'surface' must be a Poly3DCollection, "
+                        f"got {type(surface).__name__}")
+    surface.__class__ = _fast_class(type(surface))
+    return surface
 
 
 def add_3d_axes(fig, *args, **kw):

@@ -95,3 +95,36 @@ def test_tangent_bundle_figure_projects_w_to_its_base_point():
     assert abs(np.dot(fig.ambient_vector, manifold_demos.circle_point(1.0))) < 1e-15
     with pytest.raises(ValueError, match="'n_fibres' must be a positive integer"):
         tangent_bundle_circle(n_fibres=0)
+
+
+def _pixels(fig):
+    fig.canvas.draw()
+    return np.asarray(fig.canvas.buffer_rgba()).copy()
+
+
+@pytest.mark.parametrize("shade", [True, False])
+def test_sort_facets_fast_draws_the_pixels_of_mplot3ds_depth_sort_and_follows_the_view(shade):
+    from geomech_book.plotting3d import add_3d_axes, sort_facets_fast, torus_mesh
+
+    figs = []
+    for fast in (False, True):
+        fig = plt.figure(figsize=(3, 3), dpi=60)
+        ax = add_3d_axes(fig, 1, 1, 1)
+        surface = ax.plot_surface(*torus_mesh(24, 12), color="0.7", linewidth=0, antialiased=False, shade=shade)
+        if fast:
+            assert sort_facets_fast(surface) is surface and sort_facets_fast(surface) is surface
+        figs.append((fig, ax))
+    for elev, azim in ((38.0, -60.0), (38.0, -60.0), (-20.0, 75.0), (70.0, 10.0)):  # a repeated view: cached
+        pictures = []
+        for fig, ax in figs:
+            ax.view_init(elev=elev, azim=azim)
+            pictures.append(_pixels(fig))
+        np.testing.assert_array_equal(pictures[1], pictures[0])
+
+
+def test_sort_facets_fast_refuses_what_is_not_a_3d_polygon_collection():
+    from geomech_book.plotting3d import sort_facets_fast
+
+    fig, ax = plt.subplots()
+    with pytest.raises(TypeError, match="surface"):
+        sort_facets_fast(ax.plot([0, 1])[0])

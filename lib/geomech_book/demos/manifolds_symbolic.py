@@ -159,14 +159,17 @@ def torus_embedding(major=None, minor=None) -> sp.Matrix:
 
 @functools.cache
 def two_link_tip() -> sp.Matrix:
-    r"""The tip of the two-link arm, ``g_world_link2 (l_2, 0)``, from products of ``geomech.symbolic.se2_matrix``."""
+    r"""The tip of the two-link arm, ``g_world_link2 (l_2, 0)``, from products of ``geomech.symbolic.se2_matrix``.
+
+    ``symbolic.compose`` simplifies the product (``cos t1 cos t2 - sin t1 sin t2 = cos(t1 + t2)``),
+    so the tip, linear in its entries, needs no further simplification.
+    """
     t1, t2 = angle_symbols()
     l1, l2 = sp.symbols("l_1 l_2", positive=True)
     g_world_link1 = symbolic.se2_matrix(0, 0, t1)
     g_world_link2 = symbolic.compose(g_world_link1, symbolic.se2_matrix(l1, 0, t2))
     tip = g_world_link2 * sp.Matrix([l2, 0, 1])
-    return sp.Matrix([sp.simplify(sp.expand_trig(tip[0])), sp.simplify(sp.expand_trig(tip[1]))]).applyfunc(
-        lambda e: sp.simplify(sp.trigsimp(e)))
+    return sp.Matrix(tip[:2, 0])
 
 
 def cube_atlas_transition() -> tuple:

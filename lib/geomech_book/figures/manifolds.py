@@ -14,6 +14,7 @@ from geomech_book.demos import manifolds as manifold_demos
 from geomech_book.plotting import pyplot, OKABE_ITO
 from geomech_book.plotting3d import (
     add_3d_axes,
+    sort_facets_fast,
     sphere_mesh,
     split_visible,
     style_3d,
@@ -39,9 +40,11 @@ def style_torus_axes(ax, major: float = MAJOR, minor: float = MINOR, title: str 
 
 
 def draw_torus(ax, major: float = MAJOR, minor: float = MINOR, color=OKABE_ITO["sky"]):
-    """The torus as an opaque, lightly tinted, shaded surface (drawn first: ``zorder`` 0)."""
+    """The torus as an opaque, lightly tinted, shaded surface (drawn first: ``zorder`` 0), its
+    facets depth-sorted only when the view changes (:func:`~geomech_book.plotting3d.sort_facets_fast`)."""
     X, Y, Z = torus_mesh(36, 18, major, minor)
-    return ax.plot_surface(X, Y, Z, color=tint(color, 0.6), linewidth=0, antialiased=False, shade=True, zorder=0)
+    return sort_facets_fast(ax.plot_surface(X, Y, Z, color=tint(color, 0.6), linewidth=0, antialiased=False,
+                                            shade=True, zorder=0))
 
 
 def _sphere_grid(n_lat=(-60, -30, 0, 30, 60), n_lon=8, m=121):
@@ -60,7 +63,8 @@ SPHERE_VIEW = (18.0, -55.0)
 
 def _sphere_band(ax, lat_lo, lat_hi, color, amount=0.6, radius=1.0):
     X, Y, Z = sphere_mesh(48, max(2, int(abs(lat_hi - lat_lo) / 6)), (lat_lo, lat_hi), radius)
-    return ax.plot_surface(X, Y, Z, color=tint(color, amount), linewidth=0, antialiased=False, shade=False, zorder=0)
+    return sort_facets_fast(ax.plot_surface(X, Y, Z, color=tint(color, amount), linewidth=0, antialiased=False,
+                                            shade=False, zorder=0))
 
 
 def _draw_on_sphere(ax, curve, view=SPHERE_VIEW, radius=1.0, **kw):
@@ -345,8 +349,8 @@ def figure3(cylinder=(0.6, 0.9), torus=(0.6, 1.2), sphere_latlon=(0.45, -0.5)):
     ax = add_3d_axes(fig, 2, 3, 4)
     S_, T_ = np.meshgrid(np.linspace(-1.2, 1.2, 7), np.linspace(-np.pi, np.pi, 49))
     P = manifold_demos.cylinder_point(np.stack([S_, T_], -1))
-    ax.plot_surface(P[..., 0], P[..., 1], P[..., 2], color=tint(SKY, 0.6), linewidth=0, antialiased=False,
-                    shade=False, zorder=0)
+    sort_facets_fast(ax.plot_surface(P[..., 0], P[..., 1], P[..., 2], color=tint(SKY, 0.6), linewidth=0,
+                                     antialiased=False, shade=False, zorder=0))
     ang = np.linspace(-np.pi, np.pi, 145)
     ring_normals = np.stack([np.cos(ang), np.sin(ang), np.zeros_like(ang)], -1)
     for height, col, lw in ((s, BLUE, 1.8), (-1.2, "0.35", 0.8), (1.2, "0.35", 0.8)):
