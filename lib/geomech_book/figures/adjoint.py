@@ -289,6 +289,7 @@ def spatial_velocity_sweep(xi_b=None, frames: int = 16, radii=(2.0, 1.5), dpi: i
     ax2.legend(loc="lower left", fontsize=8)
     panel.update(poses[0], xi_b)  # fill the text under the panel before laying out
     fig.tight_layout()
+    fig.set_layout_engine(None)  # laid out once: saving a frame need not draw it once more to lay it out
 
     def draw(k):
         panel.update(poses[k], xi_b)
