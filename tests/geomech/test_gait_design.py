@@ -135,7 +135,7 @@ def test_the_start_is_the_initial_gait_without_perturbation():
     d = design_gait(SNAKE, initial=initial, order=1, samples=32, iterations=3, refine=0, perturbation=0)
     start = SNAKE.simulate(initial, steps_per_period=64).net_displacement()[0]
     assert d.start_values[0] == pytest.approx(start, rel=1e-12) and d.value >= start
-    assert d.success is not None and "simulated stage" not in d.message
+    assert d.success[1] is None and isinstance(d.success[0], bool) and "simulated stage" not in d.message
 
 
 @pytest.mark.parametrize("objective", OBJECTIVES)
@@ -237,3 +237,17 @@ def test_no_feasible_start_is_refused_clearly():
     far = geomech.FourierGait([[0.05, 0.3, 0.0], [0.0, 0.0, -0.3]], 2 * np.pi)  # crosses the diagonal
     with pytest.raises(ValueError, match="design_gait: no feasible gait"):
         design_gait(SNAKE, order=1, initial=far, samples=16, iterations=0, refine=0)
+
+
+@pytest.fixture(scope="module")
+def chapter_designs():  # the designs of the chapter "Designing a better gait", with its defaults
+    return {(objective, order): design_gait(SNAKE, objective, order, limit=LIMIT, margin=MARGIN)
+            for objective in OBJECTIVES for order in (1, 2, 3)}
+
+
+@pytest.mark.parametrize("key", [(o, n) for o in OBJECTIVES for n in (1, 2, 3)], ids=str)
+def test_the_chapters_designs_converge_in_both_stages(chapter_designs, key):
+    d = chapter_designs[key]
+    assert d.success == (True, True), d.message  # stopped on the tolerance, not on the iteration limit
+    assert "Iteration limit" not in d.message
+    assert d.value == np.nanmax(d.history[d.feasible]) and len(d.history) - d.refined_from < 100

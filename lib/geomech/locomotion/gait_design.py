@@ -107,7 +107,8 @@ class GaitDesign:
     displacement per cycle ``(3,)``; ``limit_margin = limit - max |alpha_j|``, ``singular_margin = min distance -
     margin`` (``>= 0`` if met, at 8 times the samples); per iterate of the best start (the start first) the simulated
     objective ``history`` (NaN if it fails), the first-order ``estimates``, ``feasible`` (at the samples), ``(K,)``,
-    ``refined_from`` the simulated stage's first; the starts' ``start_values``; SLSQP's ``success``, ``message``."""
+    ``refined_from`` the simulated stage's first; the starts' ``start_values``; ``success``: whether each SLSQP stage
+    (first-order, simulated) met its tolerance (None: not run), SLSQP's ``message``."""
 
     gait: FourierGait
     objective: str
@@ -120,7 +121,7 @@ class GaitDesign:
     feasible: np.ndarray
     refined_from: int
     start_values: np.ndarray
-    success: bool
+    success: tuple
     message: str
 
 
@@ -170,9 +171,11 @@ class _Problem:
                          self.margins(x).min() >= -1e-8))
 
     def run(self, minimize, fun, jac, x0, iterations):  # every iterate recorded, the start first
-        self.record(x0)
-        return minimize(fun, x0, jac=jac, method="SLSQP", constraints=[self.constraint], callback=self.record,
-                        options={"maxiter": iterations, "ftol": 1e-8}) if iterations else None
+        self.record(x0)  # simulated: objective / |its start value| (ftol relative), forward differences with h = 1e-7
+        s = 1.0 / (abs(v) if not jac and math.isfinite(v := self.log[-1][1]) and v else 1.0)
+        return minimize(fun if jac else (lambda x: s * fun(x)), x0, jac=jac or "2-point", method="SLSQP", constraints=[self.constraint], callback=self.record,
+                        options={"maxiter": iterations, "ftol": 1e-8, **({} if jac else {"finite_diff_rel_step": 1e-7})}
+                        ) if iterations else None
 
     def best(self):  # the feasible iterate with the largest simulated objective
         return max((e for e in self.log if e[3] and np.isfinite(e[1])), key=lambda e: e[1], default=(None, -math.inf))
@@ -202,7 +205,7 @@ def default_start(n_joints: int, limit=math.radians(40.0)) -> FourierGait:
 
 def design_gait(snake: KinematicSnake, objective: str = "displacement", order: int = 2, *, limit=math.radians(40.0),
                 margin=math.radians(5.0), component="x", initial: FourierGait | None = None, starts: int = 1,
-                perturbation=0.02, seed=0, samples: int = 128, iterations: int = 40, refine: int = 20,
+                perturbation=0.02, seed=0, samples: int = 128, iterations: int = 100, refine: int = 100,
                 steps_per_period: int = 64) -> GaitDesign:
     r"""The Fourier gait of order ``order`` that maximises ``objective`` of ``component`` (see the module).
 
@@ -213,7 +216,8 @@ def design_gait(snake: KinematicSnake, objective: str = "displacement", order: i
         initial: the start (at most ``order`` harmonics); default :func:`default_start`.
         starts, perturbation, seed: ``initial`` plus ``perturbation`` times normal noise from
             ``numpy.random.default_rng(seed)``; the best after the first stage is refined.
-        iterations, refine: SLSQP iterations of the two stages (0: none); steps_per_period: of every simulation.
+        iterations, refine: the most SLSQP iterations of the two stages (0: none; each stops when the objective changes
+            by less than 1e-8 of the start's); steps_per_period: of every simulation.
 
     Returns a :class:`GaitDesign`. Raises ImportError without scipy; TypeError, ValueError for bad arguments,
     or if no iterate is feasible.
@@ -246,7 +250,7 @@ def design_gait(snake: KinematicSnake, objective: str = "displacement", order: i
     p, runs = max(zip(problems, runs), key=lambda pair: pair[0].best()[1])
     refined_from = len(p.log)
     if refine and p.best()[0] is not None:
-        runs.append(p.run(minimize, lambda x: -p.simulated(x), None, p.best()[0].ravel(), refine))
+        runs.append(p.run(minimize, lambda x: np.nan_to_num(-p.simulated(x), nan=1e3), None, p.best()[0].ravel(), refine))
     c_best, value = p.best()[:2]
     if c_best is None:
         raise ValueError(f"{where}: no feasible gait found from argument 'initial'; start within the limits")
@@ -254,6 +258,7 @@ def design_gait(snake: KinematicSnake, objective: str = "displacement", order: i
     dense, n = p.margins(c_best, _basis(order, p.period, 8 * p.samples)[0], limit), 16 * p.samples * p.shape[0]
     return GaitDesign(gait, objective, float(value), snake.simulate(gait, steps_per_period=p.steps).net_displacement(),
                       float(dense[:n].min()), float(dense[n:].min()), *(np.array([e[i] for e in p.log]) for i in (1, 2, 3)),
-                      refined_from, np.array([q.log[0][1] for q in problems]), all(r is None or r.success for r in runs),
+                      refined_from, np.array([q.log[0][1] for q in problems]),
+                      tuple(None if r is None else bool(r.success) for r in (runs + [None])[:2]),
                       "; ".join(f"{stage} stage: {'not run' if r is None else r.message}"
                                 for stage, r in zip(("first-order", "simulated"), runs)))
