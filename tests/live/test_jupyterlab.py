@@ -22,8 +22,9 @@ picked up by themselves):
 5. every widget (an ``Explorer``: sliders and an ``Output`` showing a matplotlib PNG) was
    rendered, and for EACH of its sliders: focus the handle, press an arrow key five times
    (as a person would), and wait until the PNG in the widget's output changes and the
-   kernel settles.  A slider that does not redraw, or a traceback in the kernel while
-   handling the slider, fails the test.  Every chapter must have at least one widget,
+   kernel settles.  A slider that does not redraw (the kernel handled its values and stayed
+   idle, the PNG unchanged), or a traceback in the kernel while handling the slider, fails
+   the test.  Every chapter must have at least one widget,
    except the notebooks listed in ``WITHOUT_WIDGETS``.
 
 Set GEOMECH_LIVE_NOTEBOOKS="book/a.ipynb book/b.ipynb" to run other notebooks than those of
@@ -69,6 +70,7 @@ KERNEL_READY_S = 90  # page load + kernel start
 RUN_ALL_S = 300  # "Run All Cells" of one notebook (a chapter takes ~15-60 s, more on a loaded machine)
 REDRAW_S = 30  # one slider move -> new PNG
 SETTLE_S = 0.5  # the PNG and the kernel must stay unchanged this long after a redraw
+QUIET_S = 3.0  # idle this long after handling a slider's values, with no new PNG: it redraws nothing
 KEY_PRESSES = 5
 
 # -- JavaScript run in the page (window.jupyterapp: --LabApp.expose_app_in_browser) ------
@@ -135,10 +137,17 @@ JS_LISTEN = f"""
   {_PANEL}
   const kernel = panel.sessionContext.session.kernel;
   window.__geomech_iopub = [];
+  window.__geomech_comm_idle = {{count: 0, at: 0}};
   kernel.iopubMessage.connect((_, msg) => {{
     const t = msg.header.msg_type;
     const parent = (msg.parent_header && msg.parent_header.msg_type) || "";
-    if (t === "error") {{
+    if (t === "status") {{
+      window.__geomech_kernel_state = msg.content.execution_state;
+      if (parent === "comm_msg" && msg.content.execution_state === "idle") {{
+        // the kernel has handled a message of a widget (a slider's new value)
+        window.__geomech_comm_idle = {{count: window.__geomech_comm_idle.count + 1, at: performance.now()}};
+      }}
+    }} else if (t === "error") {{
       window.__geomech_iopub.push({{parent, text: msg.content.ename + ": " + msg.content.evalue
         + "\\n" + (msg.content.traceback || []).join("\\n")}});
     }} else if (t === "stream" && msg.content.name === "stderr") {{
@@ -207,16 +216,23 @@ JS_IMAGE_SRC = """
 }
 """
 
-# True once the widget's PNG differs from ``before`` or the kernel reported an error (a
+# True once the widget's PNG differs from ``before``, or the kernel reported an error (a
 # traceback, or "SomeError" at the start of a line, as ERROR_TEXT below) after message
-# number ``seen``: a slider whose callback raised fails at once instead of waiting
-# ``redraw_s`` for a figure that will not come.
+# number ``seen``, or the kernel has handled the slider's messages (a widget message handled
+# after the first ``handled`` of them) and stayed idle for ``QUIET_S`` with the PNG unchanged:
+# a slider whose callback raised, or that redraws nothing, fails at once instead of waiting
+# ``redraw_s`` for a figure that will not come. (A slider that works shows its new PNG
+# before the kernel is idle again: the figure comes with the first value it handles.)
 JS_REDRAWN_OR_RAISED = f"""
-([el, before, seen]) => {{
+([el, before, seen, handled]) => {{
   const now = ({JS_IMAGE_SRC})(el);
-  if (now !== null && now !== before) return true;
-  return (window.__geomech_iopub || []).slice(seen)
-    .some(m => m.text.includes("Traceback") || /^\\w+Error\\b/m.test(m.text));
+  if (now !== null && now !== before) return "redrawn";
+  if ((window.__geomech_iopub || []).slice(seen)
+      .some(m => m.text.includes("Traceback") || /^\\w+Error\\b/m.test(m.text))) return "raised";
+  const idle = window.__geomech_comm_idle;
+  const quiet = idle.count > handled && window.__geomech_kernel_state === "idle"
+    && performance.now() - idle.at > {1000 * QUIET_S};
+  return quiet ? "idle" : null;
 }}
 """
 
@@ -570,6 +586,7 @@ class LiveNotebook:
             handle = slider.locator(".noUi-handle").first
             readout = slider.locator(".widget-readout").first
             n_iopub = len(self._iopub())
+            n_handled = self.page.evaluate("() => window.__geomech_comm_idle.count")
             value_before = readout.inner_text().strip()
             lo = float(handle.get_attribute("aria-valuemin"))
             hi = float(handle.get_attribute("aria-valuemax"))
@@ -590,10 +607,10 @@ class LiveNotebook:
                                 f"(value {value_before})")
                 continue
             try:
-                self.page.wait_for_function(JS_REDRAWN_OR_RAISED, arg=[widget_el, src_before, n_iopub],
-                                            timeout=self.redraw_s * 1000)
+                ended = self.page.wait_for_function(JS_REDRAWN_OR_RAISED, arg=[widget_el, src_before, n_iopub, n_handled],
+                                                    timeout=self.redraw_s * 1000).json_value()
             except PlaywrightError:
-                pass
+                ended = None
             changed = self.page.evaluate(JS_IMAGE_SRC, widget_el) not in (None, src_before)
             src_before, settled = self._settle(widget_el)
             self.timings[f"redraw {w['index']}:{label}"] = time.monotonic() - t0
@@ -604,7 +621,9 @@ class LiveNotebook:
                                 f"raised in the kernel:\n" + _kernel_said(errors))
             elif not changed:
                 problems.append(f"{where}: moving {label!r} from {value_before} to {value_after} "
-                                f"did not change the figure within {self.redraw_s:.0f} s"
+                                "did not change the figure " + (
+                                    f"(the kernel handled the new value and stayed idle {QUIET_S:.0f} s)"
+                                    if ended == "idle" else f"within {self.redraw_s:.0f} s")
                                 + ("; the kernel said:\n" + _kernel_said(messages) if messages else ""))
         if not moved:
             problems.append(f"{where}: none of its {sliders.count()} sliders is visible")
@@ -694,11 +713,12 @@ def test_check_catches_broken_widget_and_failing_cell(lab: LabServer, lab_page: 
                     "print('never run')")
 
     # 20 s for a working slider to redraw: a machine loaded by the rest of the suite has
-    # taken more than 8 s; each of the broken sliders waits that long, once.
+    # taken more than 8 s. The broken sliders are reported sooner: once the kernel has handled
+    # their values ('c' raises; 'b' stays idle QUIET_S with the PNG unchanged).
     widget = LiveNotebook(lab_page, "_selftest/broken_widget.ipynb", redraw_s=20).run()
     report = "\n".join(widget.problems)
     assert len(widget.widgets) == 1, report
-    assert "'b' from 0.50 to" in report and "did not change the figure" in report, report
+    assert "'b' from 0.50 to" in report and "did not change the figure (the kernel handled" in report, report
     assert "'c' from 0.50 to" in report and "selftest: c moved" in report, report
     assert "'a' from" not in report, report
 
