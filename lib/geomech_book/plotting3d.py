@@ -96,7 +96,7 @@ def _depth_sorted_quads(coll):
     from mpl_toolkits.mplot3d import proj3d
 
     M = coll.axes.M
-    key = (coll._vec, coll._facecolor3d, coll._edgecolor3d, coll._zsortfunc)
+    key = (coll._vec, coll._facecolor3d, coll._edgecolor3d, coll._zsortfunc, coll._sort_zpos)
     cache = getattr(coll, "_depth_sort_cache", None)
     if cache is not None and all(a is b for a, b in zip(cache[0], key)) and np.array_equal(cache[1], M):
         return cache[2]
@@ -140,8 +140,16 @@ def _fast_class(cls):
 
 def sort_facets_fast(surface):
     """Make a surface of ``plot_surface`` depth-sort its facets with plain numpy, and only
-    when the view changes (:func:`_depth_sorted_quads`): the same picture, drawn ~0.1 s
-    sooner each time for the torus. Returns ``surface``."""
+    when the view changes: the same pixels as mplot3d's own sort, which goes facet by facet
+    through masked arrays (~0.1 s per draw for the chapter's torus, at every frame of an
+    animation). Colour-mapped, clipped or mixed-length facets keep mplot3d's sort.
+
+    Returns:
+        ``surface`` (its class is now a subclass of its ``Poly3DCollection`` class).
+
+    Raises:
+        TypeError: if ``surface`` is not a ``Poly3DCollection``.
+    """
     from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
     if not isinstance(surface, Poly3DCollection):

@@ -120,6 +120,9 @@ def test_sort_facets_fast_draws_the_pixels_of_mplot3ds_depth_sort_and_follows_th
             ax.view_init(elev=elev, azim=azim)
             pictures.append(_pixels(fig))
         np.testing.assert_array_equal(pictures[1], pictures[0])
+    for fig, ax in figs:  # new colours at the same view: sorted again
+        ax.collections[0].set_facecolor("tab:orange")
+    np.testing.assert_array_equal(_pixels(figs[1][0]), _pixels(figs[0][0]))
 
 
 def test_sort_facets_fast_refuses_what_is_not_a_3d_polygon_collection():
