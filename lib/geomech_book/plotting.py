@@ -236,7 +236,8 @@ def jshtml(anim, alt: str, default_mode: str = "once", colors: int | None = 64) 
     Removes the player's Font Awesome CDN ``<link>`` (its buttons keep their ``fa`` icon
     classes, which the book theme's own local Font Awesome renders), gives the frame
     image the alt text ``alt``, which says what the animation shows, and stores every
-    frame as a :func:`palette_png` of ``colors`` colours (about a third of the size).
+    frame as a :func:`palette_png` of ``colors`` colours (about a third of the size). Each
+    frame is drawn once (``to_jshtml`` draws it twice), so it takes about a third less time.
 
     Args:
         anim: a ``matplotlib.animation.Animation``.
@@ -253,7 +254,15 @@ def jshtml(anim, alt: str, default_mode: str = "once", colors: int | None = 64) 
         raise ValueError("jshtml: argument 'alt' must be a non-empty description of the animation")
     if colors is not None:
         _check_colors(colors, "jshtml")
-    html = anim.to_jshtml(default_mode=default_mode)
+    # Saving draws every frame twice: the animation asks its canvas for a draw (draw_idle, which
+    # an Agg canvas does at once) and savefig draws the frame again to save it. Only the second
+    # is kept, so the first is skipped (the frames are the same bytes, tested).
+    canvas = anim._fig.canvas
+    canvas.draw_idle = lambda *args, **kwargs: None  # shadows the method on this canvas only
+    try:
+        html = anim.to_jshtml(default_mode=default_mode)
+    finally:
+        del canvas.draw_idle
     html = _FA_LINK.sub("", html)
     if colors is not None:
         def indexed(m):

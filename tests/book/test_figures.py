@@ -77,3 +77,44 @@ def test_jshtml_stores_every_frame_as_a_palette_png_that_looks_the_same():
         assert diff.mean() < 2.0   # out of 255: the same picture
     with pytest.raises(ValueError, match="'colors' must be an integer in 2..256"):
         jshtml(anim, alt="a line", colors=1000)
+
+
+def test_jshtml_frames_are_those_of_matplotlibs_own_player():
+    """jshtml skips the draw that saving does before savefig draws each frame again: the same
+    player and the same frames (palette-encoded) as ``to_jshtml`` of the same animation."""
+    import base64
+    import re
+
+    import matplotlib.pyplot as plt
+    from matplotlib import animation
+
+    from geomech_book.plotting import palette_png
+
+    def make():
+        fig, ax = plt.subplots(figsize=(3, 2), dpi=60)
+        (line,) = ax.plot([0, 1], [0, 1], lw=3)
+        ax.set_title("frame 0")
+
+        def update(i):
+            line.set_ydata([0, 1 - i / 3])
+            ax.set_title(f"frame {i}")
+
+        return fig, animation.FuncAnimation(fig, update, frames=4)
+
+    fig, anim = make()
+    light = jshtml(anim, alt="a line")
+    plt.close(fig)
+    fig, anim = make()
+    own = anim.to_jshtml(default_mode="once")
+    plt.close(fig)
+    frame = re.compile(r'(frames\[\d+\] = "data:image/png;base64,)([^"]*)(")')
+
+    def frames(html, encode):
+        return [encode(base64.b64decode(m.group(2).replace("\\\n", ""))) for m in frame.finditer(html)]
+
+    assert frames(light, lambda png: png) == frames(own, lambda png: palette_png(png, 64))
+    assert len(frames(light, len)) == 4
+    ids = re.compile(r"[0-9a-f]{32}")  # each player gets a random id
+    strip = lambda html: ids.sub("ID", frame.sub("", html))  # noqa: E731
+    assert strip(light).replace(' alt="a line"', "") == re.sub(r'<link[^>]*font-awesome[^>]*>\s*', "", strip(own))
+    assert "draw_idle" not in vars(anim._fig.canvas)  # the canvas draws as before afterwards
