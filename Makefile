@@ -9,7 +9,7 @@
 #   make clean      remove _build/
 #   make bench      benchmarks beside peer libraries, in their own venv (.venv-bench);
 #                   writes book/_generated/benchmarks.{json,md}.  Not part of `make test`.
-#                   `make bench BENCH_BOOK=1` also times a clean jupyter-book build and `make test`.
+#                   `make bench BENCH_BOOK=1` also times a clean `make book` and `make test`.
 #
 # Set-up is incremental: the venv is (re)installed when requirements.txt,
 # constraints.txt or lib/pyproject.toml change, the vendored JavaScript when

@@ -5,7 +5,7 @@ Writes ``book/_generated/benchmarks.json`` (the data) and ``book/_generated/benc
 benchmark environment (``.venv-bench``, made by ``make bench``)::
 
     make bench                 # every ratio target, and the errata appendix's execution time
-    make bench BENCH_BOOK=1    # also a clean `jupyter-book build` and `make test` (slow)
+    make bench BENCH_BOOK=1    # also a clean `make book` and `make test` (slow; rebuilds _build)
     .venv-bench/bin/python tests/benchmarks/run.py --quick --only se2   # a smoke test
 
 The machines are shared and differ, so every target but the wall-clock goals is a ratio of
@@ -22,7 +22,6 @@ import os
 import statistics
 import subprocess
 import sys
-import tempfile
 import time
 from pathlib import Path
 
@@ -327,15 +326,16 @@ def _timed(cmd: list) -> tuple:
 
 
 def bench_book(rep: Report, quick: bool):
-    """A clean jupyter-book build (in a temporary folder) and ``make test``: minutes each."""
-    out = tempfile.mkdtemp(prefix="bench-book-")
-    jb = str(Path(sys.executable).parent / "jupyter-book")
-    seconds, ok, tail = _timed([jb, "build", str(ROOT), "-W", "-n", "--keep-going", "--path-output", out])
-    rep.results["book_build"] = {"seconds": r4(seconds), "ok": ok, "log_tail": tail}
+    """A clean ``make book`` (``make clean`` first: every chapter executed, on every core, and the
+    strict build) and ``make test``: minutes each. The set-up is done beforehand, untimed."""
+    _timed(["make", "setup"])
+    _timed(["make", "clean"])
+    seconds, ok, tail = _timed(["make", "book"])
+    rep.results["book_build"] = {"seconds": r4(seconds), "ok": ok, "log_tail": tail, "load_average": load_average()}
     rep.target("book_build", "a clean `make book` (jupyter-book build)", seconds, 150, "<=", unit="s", group="book",
                details={"ok": ok})
     seconds, ok, tail = _timed(["make", "test"])
-    rep.results["make_test"] = {"seconds": r4(seconds), "ok": ok, "log_tail": tail}
+    rep.results["make_test"] = {"seconds": r4(seconds), "ok": ok, "log_tail": tail, "load_average": load_average()}
     rep.target("make_test", "`make test`", seconds, 480, "<=", unit="s", group="book", details={"ok": ok})
 
 
