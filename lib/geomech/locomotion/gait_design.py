@@ -89,9 +89,15 @@ def first_order_objective(snake: KinematicSnake, gait: FourierGait, objective: s
     """
     where = "first_order_objective"
     k = _check(snake, gait, objective, component, where)
-    phi, dphi = _basis(gait.n_harmonics, gait.period, positive_integer(samples, "samples", minimum=8, where=where))
+    return _first_order(snake, gait, objective, k, positive_integer(samples, "samples", minimum=8, where=where))
+
+
+def _first_order(snake, gait, objective, k, samples, gradient=True):  # checked; gradient=False: (J, no gradient)
+    phi, dphi = _basis(gait.n_harmonics, gait.period, samples)
     a, ad, dt = phi @ gait.coefficients.T, dphi @ gait.coefficients.T, gait.period / len(phi)
     value = dt * float(np.einsum("mi,mi->", snake.connection(a, singular="nan")[:, k, :], ad))
+    if not gradient:  # the log's estimate of an iterate: no curvature needed
+        return (value / path_length(gait, samples) if objective == "efficiency" else value), np.zeros(0)
     F = connection_fields.curvature(snake, a)[:, k]
     grad = dt * np.einsum("mji,mi->jm", F, ad) @ phi  # row j: int F^k(e_j, alpha_dot) phi_q dt
     if objective == "efficiency":
@@ -131,14 +137,17 @@ class _Problem:
     def __init__(self, snake, objective, k, order, period, samples, steps, limit, margin, side):
         self.snake, self.objective, self.k, self.period = snake, objective, k, period
         self.shape = (snake.n_joints, 2 * order + 1)
-        self.steps, self.margin, self.side, self.samples, self.log = steps, margin, side, samples, []
+        self.steps, self.margin, self.side, self.samples, self.log, self.cache = steps, margin, side, samples, [], {}
         self.phi = _basis(order, period, samples)[0]
         self.bound = limit * math.cos(math.pi * order / samples)  # Riesz: then |alpha_j| <= limit everywhere
         self.constraint = {"type": "ineq", "fun": self.margins, "jac": self.jacobian}
 
-    def estimate(self, x):  # minus the first-order objective and its gradient (large where D = 0 is met)
-        gait = FourierGait(x.reshape(self.shape), self.period)
-        v, g = first_order_objective(self.snake, gait, self.objective, self.k, self.samples)
+    def cached(self, kind, x, compute):  # SLSQP evaluates an iterate before the log (callback) revisits it
+        return self.cache[key] if (key := (kind, x.tobytes())) in self.cache else self.cache.setdefault(key, compute(x))
+
+    def estimate(self, x, gradient=True):  # minus the first-order objective and its gradient (large where D = 0 is met)
+        v, g = _first_order(self.snake, FourierGait(x.reshape(self.shape), self.period), self.objective, self.k,
+                            self.samples, gradient)
         return (-v, -g.ravel()) if np.isfinite(v) and np.isfinite(g).all() else (1e3, np.zeros(x.size))
 
     def simulated(self, x):
@@ -154,21 +163,25 @@ class _Problem:
             self.snake, a)
 
     def margins(self, x, phi=None, bound=None):  # bound -+ alpha_j, distance - margin at the samples (or phi's)
-        a, bound = (self.phi if phi is None else phi) @ x.reshape(self.shape).T, self.bound if bound is None else bound
+        if phi is None:
+            return self.cached("margins", x, lambda x: self.margins(x, self.phi, self.bound))
+        a = phi @ x.reshape(self.shape).T
         return np.concatenate([(bound - np.stack([a, -a])).ravel(), self.distance(a) - self.margin])
 
-    def jacobian(self, x, h=1e-4):  # of margins: exact for the limits, central differences of the distance
+    def jacobian(self, x, h=1e-4):  # of margins: exact for the limits, central differences of the distance (one call)
         a, (m, q), n = self.phi @ x.reshape(self.shape).T, self.phi.shape, self.shape[0]
         da = np.zeros((m, n, n * q))  # d alpha[sample, joint] / d x
         for j in range(n):
             da[:, j, j * q:(j + 1) * q] = self.phi
-        grad = np.stack([self.distance(a + e) - self.distance(a - e) for e in np.eye(n) * h], axis=-1) / (2 * h)
-        return np.concatenate([-da.reshape(n * m, -1), da.reshape(n * m, -1), np.einsum("mj,mjp->mp", grad, da)])
+        d = self.distance(a + np.concatenate([np.eye(n), -np.eye(n)])[:, None] * h)  # (2 n, m): a + h e_j, a - h e_j
+        return np.concatenate([-da.reshape(n * m, -1), da.reshape(n * m, -1),
+                               np.einsum("jm,mjp->mp", (d[:n] - d[n:]) / (2 * h), da)])
 
     def record(self, x):
-        x, estimate = np.array(x, dtype=float), -self.estimate(x)[0]  # a copy (SLSQP reuses its array); NaN at D = 0
-        self.log.append((x.reshape(self.shape), self.simulated(x), estimate if estimate != -1e3 else math.nan,
-                         self.margins(x).min() >= -1e-8))
+        x = np.array(x, dtype=float)  # a copy (SLSQP reuses its array); the estimate's value (no gradient), NaN at D = 0
+        estimate = -(self.cache.get(("estimate", x.tobytes())) or self.estimate(x, False))[0]
+        self.log.append((x.reshape(self.shape), self.cached("simulated", x, self.simulated),
+                         estimate if estimate != -1e3 else math.nan, self.margins(x).min() >= -1e-8))
 
     def run(self, minimize, fun, jac, x0, iterations):  # every iterate recorded, the start first
         self.record(x0)  # simulated: objective / |its start value| (ftol relative), forward differences with h = 1e-7
@@ -245,12 +258,13 @@ def design_gait(snake: KinematicSnake, objective: str = "displacement", order: i
     side = float(np.sign(np.mean(snake.constraint_determinant(gait0.alpha(np.arange(64) * gait0.period / 64)))))
     problems = [_Problem(snake, objective, k, order, gait0.period, samples, steps, limit, margin, side)
                 for _ in range(starts)]
-    runs = [[p.run(minimize, p.estimate, True, (c0 + noise * rng.standard_normal(c0.shape)).ravel(), iterations)]
+    runs = [[p.run(minimize, lambda x, p=p: p.cached("estimate", x, p.estimate), True,
+                   (c0 + noise * rng.standard_normal(c0.shape)).ravel(), iterations)]
             for p in problems]
     p, runs = max(zip(problems, runs), key=lambda pair: pair[0].best()[1])
     refined_from = len(p.log)
     if refine and p.best()[0] is not None:
-        runs.append(p.run(minimize, lambda x: np.nan_to_num(-p.simulated(x), nan=1e3), None, p.best()[0].ravel(), refine))
+        runs.append(p.run(minimize, lambda x: np.nan_to_num(-p.cached("simulated", x, p.simulated), nan=1e3), None, p.best()[0].ravel(), refine))
     c_best, value = p.best()[:2]
     if c_best is None:
         raise ValueError(f"{where}: no feasible gait found from argument 'initial'; start within the limits")
