@@ -307,6 +307,14 @@ def test_limits_of_the_difference_quotients_are_body_and_spatial_velocity():
         exponential_symbolic.group_velocity("up")
 
 
+@pytest.mark.parametrize("side", ["right", "left"])
+def test_the_group_velocity_is_sympys_limit_of_the_difference_quotient(side):
+    """group_velocity takes the limit of paper eq. (29) as a derivative at delta_t = 0: sympy's limit agrees."""
+    quotient = exponential_symbolic.difference_quotient(side)
+    by_limit = symbolic.simplify_matrix(quotient.applyfunc(lambda e: sp.limit(e, exponential_symbolic.dt, 0)))
+    assert by_limit == exponential_symbolic.group_velocity(side)
+
+
 def test_basis_is_the_first_order_taylor_term_at_the_identity():
     E = exponential_symbolic.basis()
     xi = sp.symbols("a b w", real=True)

@@ -105,7 +105,12 @@ def difference_quotient(side: str = "right") -> sp.Matrix:
 
 @functools.cache
 def group_velocity(side: str = "right") -> sp.Matrix:
-    r"""``xi = lim_{delta_t -> 0} (g_delta - e) / delta_t`` (paper eq. (29)), by sympy's ``limit``.
+    r"""``xi = lim_{delta_t -> 0} (g_delta - e) / delta_t`` (paper eq. (29)), taken exactly.
+
+    ``g_delta`` is smooth in ``delta_t`` and equals ``e`` at ``delta_t = 0``, so the limit of
+    the difference quotient is the derivative ``d g_delta / d delta_t`` at ``delta_t = 0``;
+    this takes it so (sympy's ``limit`` of each entry gives the same, tested, in seven times
+    the time).
 
     ``side="right"`` gives the body velocity ``g^-1 g_dot`` (paper eqs. (31), (37)), the paper's
     "right group velocity"; ``side="left"`` gives the spatial velocity ``g_dot g^-1`` (paper
@@ -116,8 +121,8 @@ def group_velocity(side: str = "right") -> sp.Matrix:
         >>> symbolic.vee(group_velocity("left")).T
         Matrix([[thetadot*y + xdot, -thetadot*x + ydot, thetadot]])
     """
-    q = difference_quotient(_side(side, "group_velocity"))
-    return symbolic.simplify_matrix(q.applyfunc(lambda e: sp.limit(e, dt, 0)))
+    derivative = displacement(_side(side, "group_velocity")).diff(dt)
+    return symbolic.simplify_matrix(derivative.subs(dt, 0))
 
 
 def first_order_expansion(direction, at=(0, 0, 0)) -> sp.Matrix:
