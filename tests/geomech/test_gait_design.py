@@ -251,3 +251,15 @@ def test_the_chapters_designs_converge_in_both_stages(chapter_designs, key):
     assert d.success == (True, True), d.message  # stopped on the tolerance, not on the iteration limit
     assert "Iteration limit" not in d.message
     assert d.value == np.nanmax(d.history[d.feasible]) and len(d.history) - d.refined_from < 100
+
+
+@pytest.mark.parametrize("key, shift", [(("displacement", 2), 1e-13), (("efficiency", 2), 3e-13)], ids=str)
+def test_a_perturbed_objective_still_converges(monkeypatch, key, shift):
+    # a shift of the simulated objective in its 13th digit (as another CPU's rounding) once ended these designs'
+    # simulated stage on a failed line search ("Positive directional derivative"); it now restarts from its best
+    from geomech.locomotion import gait_design
+    simulated = gait_design._Problem.simulated
+    monkeypatch.setattr(gait_design._Problem, "simulated", lambda self, x: simulated(self, x) + shift)
+    d = design_gait(SNAKE, *key, limit=LIMIT, margin=MARGIN)
+    assert d.success == (True, True), d.message
+    assert d.value == np.nanmax(d.history[d.feasible])

@@ -174,8 +174,7 @@ class _Problem:
         for j in range(n):
             da[:, j, j * q:(j + 1) * q] = self.phi
         d = self.distance(a + np.concatenate([np.eye(n), -np.eye(n)])[:, None] * h)  # (2 n, m): a + h e_j, a - h e_j
-        return np.concatenate([-da.reshape(n * m, -1), da.reshape(n * m, -1),
-                               np.einsum("jm,mjp->mp", (d[:n] - d[n:]) / (2 * h), da)])
+        return np.concatenate([-da.reshape(n * m, -1), da.reshape(n * m, -1), np.einsum("jm,mjp->mp", (d[:n] - d[n:]) / (2 * h), da)])
 
     def record(self, x):
         x = np.array(x, dtype=float)  # a copy (SLSQP reuses its array); the estimate's value (no gradient), NaN at D = 0
@@ -230,7 +229,8 @@ def design_gait(snake: KinematicSnake, objective: str = "displacement", order: i
         starts, perturbation, seed: ``initial`` plus ``perturbation`` times normal noise from
             ``numpy.random.default_rng(seed)``; the best after the first stage is refined.
         iterations, refine: the most SLSQP iterations of the two stages (0: none; each stops when the objective changes
-            by less than 1e-8 of the start's); steps_per_period: of every simulation.
+            by less than 1e-8 of the start's; a simulated stage that fails otherwise restarts from its best, at most
+            twice, and ``success`` is its last run's); steps_per_period: of every simulation.
 
     Returns a :class:`GaitDesign`. Raises ImportError without scipy; TypeError, ValueError for bad arguments,
     or if no iterate is feasible.
@@ -263,8 +263,11 @@ def design_gait(snake: KinematicSnake, objective: str = "displacement", order: i
             for p in problems]
     p, runs = max(zip(problems, runs), key=lambda pair: pair[0].best()[1])
     refined_from = len(p.log)
-    if refine and p.best()[0] is not None:
-        runs.append(p.run(minimize, lambda x: np.nan_to_num(-p.cached("simulated", x, p.simulated), nan=1e3), None, p.best()[0].ravel(), refine))
+    for _ in range(3 if refine and p.best()[0] is not None else 0):  # restarted from the best if SLSQP fails, <= twice
+        runs[1:] = [p.run(minimize, lambda x: np.nan_to_num(-p.cached("simulated", x, p.simulated), nan=1e3), None,
+                          p.best()[0].ravel(), refine)]
+        if runs[1].success or runs[1].status == 9:  # converged, or out of iterations (9): no restart
+            break
     c_best, value = p.best()[:2]
     if c_best is None:
         raise ValueError(f"{where}: no feasible gait found from argument 'initial'; start within the limits")
