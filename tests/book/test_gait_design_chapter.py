@@ -6,8 +6,10 @@ explorer only draw them, so their quality does not matter here.
 
 from __future__ import annotations
 
+import ast
 import io
 import math
+import pathlib
 
 import matplotlib
 
@@ -174,3 +176,53 @@ def test_without_designs_the_explorer_uses_quick_ones():
     assert ex.values["order"] == 3.0 and "clamped to 3" in ex.status.value
     assert set(ex.designs) == {(o, n) for o in OBJECTIVES for n in (1, 2, 3)}
     assert ex.designs["displacement", 3].value > ex.designs["displacement", 1].value
+
+
+# ---------------------------------------------------------------- the chapter's text under perturbation
+# The simulated stage of design_gait ends in one of several nearby local optima of the sampled problem; which one
+# depends on the last bits of the arithmetic (another CPU's sin and exp). These perturbations of the simulated
+# objective in its 13th digit are known to move several of the chapter's optima (asserted below), so the chapter
+# must show each optimum only to the digits that survive them: re-run it perturbed and compare what nbval compares.
+CHAPTER = pathlib.Path(__file__).resolve().parents[2] / "book" / "gait_design.ipynb"
+NBVAL_SKIPPED = {"image/png", "image/jpeg", "application/vnd.jupyter.widget-view+json"}  # as nbval (no nbdime)
+PERTURBATIONS = {"plus 1e-13": "value + 1e-13", "times 1 - 1e-13": "value * (1 - 1e-13)"}
+PROBES = [("displacement", 1), ("displacement", 2), ("efficiency", 2), ("efficiency", 3)]
+
+
+def _compared(cell) -> list:
+    """What nbval compares in a code cell's outputs: stream text and every data type but images and widgets."""
+    if "nbval-ignore-output" in cell.metadata.get("tags", []):
+        return []
+    out = []
+    for o in cell.outputs:
+        if o.output_type == "stream" and out and out[-1][0] == o.name:  # nbval coalesces streams, as Jupyter prints
+            out[-1] = (o.name, out[-1][1] + o.text)
+        elif o.output_type == "stream":
+            out.append((o.name, o.text))
+        elif "data" in o:
+            out.append(sorted((k, v) for k, v in o.data.items() if k not in NBVAL_SKIPPED))
+    return out
+
+
+@pytest.mark.parametrize("perturbation", sorted(PERTURBATIONS))
+def test_the_chapter_shows_only_what_a_perturbation_of_the_objective_leaves_unchanged(perturbation):
+    nbformat = pytest.importorskip("nbformat")
+    nbclient = pytest.importorskip("nbclient")
+    stored = nbformat.read(CHAPTER, 4)
+    run = nbformat.read(CHAPTER, 4)
+    patch = ("from geomech.locomotion import gait_design as _gd\n_simulated = _gd._Problem.simulated\n"
+             f"_gd._Problem.simulated = lambda self, x: (lambda value: {PERTURBATIONS[perturbation]})(_simulated(self, x))")
+    for cell in run.cells:  # the animation only displays (its output is ignored); skip its cost
+        if cell.cell_type == "code" and "nbval-ignore-output" in cell.metadata.get("tags", []):
+            cell.source = ""
+    probe = f"print(repr([designs[key].value for key in {PROBES!r}]))"
+    run.cells = [nbformat.v4.new_code_cell(patch)] + run.cells + [nbformat.v4.new_code_cell(probe)]
+    nbclient.NotebookClient(run, timeout=600, resources={"metadata": {"path": str(CHAPTER.parent)}}).execute()
+    moved = ast.literal_eval(run.cells[-1].outputs[0].text)  # the perturbed optima: at least one must differ from the plain run
+    plain = [design_gait(SNAKE, objective, order, limit=LIMIT, margin=MARGIN).value for objective, order in PROBES]
+    assert moved != plain, "the perturbation no longer moves any optimum: choose one that does"
+    code = [c for c in stored.cells if c.cell_type == "code"]
+    changed = [f"code cell {index} ({got.source[:60]!r}...):\n  stored {_compared(want)}\n  now    {_compared(got)}"
+               for index, (want, got) in enumerate(zip(code, [c for c in run.cells[1:-1] if c.cell_type == "code"]))
+               if _compared(got) != _compared(want)]
+    assert not changed, "\n".join(changed)
