@@ -320,9 +320,13 @@ def bench_errata(rep: Report, quick: bool):
 
 
 def _timed(cmd: list) -> tuple:
+    """Run ``cmd`` (a make target) as a user would: without the benchmark's own environment
+    (``make bench`` sets MPLBACKEND=Agg, which the chapters' kernels would inherit)."""
+    env = {k: v for k, v in os.environ.items() if k not in ("MPLBACKEND", "GEOMSTATS_BACKEND")}
     t0 = time.perf_counter()
-    proc = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
-    return time.perf_counter() - t0, proc.returncode == 0, (proc.stdout + proc.stderr).strip().splitlines()[-3:]
+    proc = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT, env=env)
+    lines = (proc.stdout + proc.stderr).strip().splitlines()
+    return time.perf_counter() - t0, proc.returncode == 0, [x for x in lines if x.startswith("FAILED")] + lines[-3:]
 
 
 def bench_book(rep: Report, quick: bool):
@@ -332,7 +336,7 @@ def bench_book(rep: Report, quick: bool):
     _timed(["make", "clean"])
     seconds, ok, tail = _timed(["make", "book"])
     rep.results["book_build"] = {"seconds": r4(seconds), "ok": ok, "log_tail": tail, "load_average": load_average()}
-    rep.target("book_build", "a clean `make book` (jupyter-book build)", seconds, 150, "<=", unit="s", group="book",
+    rep.target("book_build", "a clean `make book` (every chapter executed, strict build)", seconds, 150, "<=", unit="s", group="book",
                details={"ok": ok})
     seconds, ok, tail = _timed(["make", "test"])
     rep.results["make_test"] = {"seconds": r4(seconds), "ok": ok, "log_tail": tail, "load_average": load_average()}
