@@ -71,14 +71,8 @@ def rkmk4_increments(xi_start, xi_mid, xi_end, h) -> np.ndarray:
     Returns:
         ``Omega``, shape ``(..., 3)``.
     """
-    where = "rkmk4_increments"
-    x0 = as_array(xi_start, "xi_start", (3,), where=where)
-    xm = as_array(xi_mid, "xi_mid", (3,), where=where)
-    x1 = as_array(xi_end, "xi_end", (3,), where=where)
-    h = as_array(h, "h", where=where)
-    broadcast_batch({"xi_start": x0.shape[:-1], "xi_mid": xm.shape[:-1], "xi_end": x1.shape[:-1], "h": h.shape},
-                    where=where)
-    h = h[..., None]
+    (x0, xm, x1), h = _checked_samples({"xi_start": xi_start, "xi_mid": xi_mid, "xi_end": xi_end}, h,
+                                       "rkmk4_increments")
     k1 = x0
     k2 = _jr_inverse_times(0.5 * h * k1, xm)
     k3 = _jr_inverse_times(0.5 * h * k2, xm)
