@@ -60,6 +60,7 @@ __all__ = [
     "ARROW_COLOR",
     "SINGULAR_COLOR",
     "GAIT_COLOR",
+    "as_pose",
     "link_segments",
     "SnakeArtist",
     "draw_snake",
@@ -91,7 +92,7 @@ def _require_axes(ax, where: str):
     return require_instance(ax, Axes, "ax", where=where)
 
 
-def _as_pose(g_body, where: str) -> SE2:
+def as_pose(g_body, where: str) -> SE2:
     """One pose from an ``SE2``, ``(x, y, theta)`` or None (the identity)."""
     if g_body is None:
         return SE2.identity()
@@ -320,7 +321,7 @@ class SnakeArtist:
                 ``g_body`` not one pose.
         """
         where = "SnakeArtist.update"
-        g = _as_pose(g_body, where)
+        g = as_pose(g_body, where)
         a = _one_shape(self.snake, alpha, where)
         fr = self.snake.frames(a, g)
         n = self.snake.n_links
@@ -390,7 +391,7 @@ def draw_snake(ax, snake: KinematicSnake, alpha, g_body=None, *, frames=(), axle
     where = "draw_snake"
     _require_axes(ax, where)
     require_instance(snake, KinematicSnake, "snake", where=where)
-    a, g = _one_shape(snake, alpha, where), _as_pose(g_body, where)
+    a, g = _one_shape(snake, alpha, where), as_pose(g_body, where)
     artist = SnakeArtist(ax, snake, frames=frames, axles=axles, **style)
     artist.update(a, g)
     return artist

@@ -10,7 +10,7 @@ from geomech.locomotion import connection_fields
 from geomech.locomotion.gaits import EllipseGait
 from geomech.locomotion.snake import KinematicSnake
 from geomech_book.explorers.base import Explorer, fixed_width
-from geomech_book.figures.coordinate_choice import FRAME_COLORS, SQUARE, _square_outline, paper_frames
+from geomech_book.figures.coordinate_choice import FRAME_COLORS, SQUARE, square_outline, paper_frames
 from geomech_book.plotting import OKABE_ITO
 
 __all__ = ["FrameChoiceExplorer"]
@@ -98,7 +98,7 @@ class FrameChoiceExplorer(Explorer):
         H = self._height["minimum perturbation"][..., 0]
         vmax = float(np.abs(H).max())
         left.pcolormesh(deg[..., 0], deg[..., 1], H, cmap="PuOr_r", vmin=-vmax, vmax=vmax, shading="auto")
-        outline = _square_outline()
+        outline = square_outline()
         left.plot(outline[:, 0], outline[:, 1], color="0.3", lw=1.0)
         left.set_aspect("equal")
         left.set_xlabel(r"$\alpha_1$ (deg)")

@@ -21,7 +21,7 @@ from geomech.se2 import SE2
 from geomech_book.drawing import draw_gait, draw_singular_set, draw_snake
 from geomech_book.plotting import OKABE_ITO, draw_frame, pyplot
 
-__all__ = ["SQUARE", "FRAME_COLORS", "paper_frames", "example_gaits", "frames_on_snake_figure",
+__all__ = ["SQUARE", "square_outline", "FRAME_COLORS", "paper_frames", "example_gaits", "frames_on_snake_figure",
            "height_functions_figure", "stokes_errors", "stokes_error_figure"]
 
 #: The square of shapes the minimum perturbation frame is optimised on, ``(center, half-width)``
@@ -48,7 +48,8 @@ def example_gaits() -> dict:
     return {"small": EllipseGait(center, (0.15, 0.15)), "large": EllipseGait(center, (0.5, 0.5))}
 
 
-def _square_outline():
+def square_outline() -> np.ndarray:
+    """The corners of :data:`SQUARE` in degrees, closed (the first repeated last), shape ``(5, 2)``."""
     (c1, c2), h = SQUARE
     return np.degrees(np.array([[c1 - h, c2 - h], [c1 + h, c2 - h], [c1 + h, c2 + h], [c1 - h, c2 + h],
                                 [c1 - h, c2 - h]]))

@@ -18,7 +18,7 @@ import numpy as np
 from geomech.locomotion import connection_fields
 from geomech.locomotion.snake import KinematicSnake
 from geomech_book.drawing import SnakeArtist, draw_gait, draw_singular_set, link_segments
-from geomech_book.figures.snake_gaits import _height_norm
+from geomech_book.figures.snake_gaits import height_norm
 from geomech_book.plotting import OKABE_ITO, pyplot
 
 __all__ = ["LIMIT_DEG", "MARGIN_DEG", "COLORS", "draw_design_space", "progress_figure", "gaits_figure",
@@ -57,7 +57,7 @@ def draw_design_space(ax, snake: KinematicSnake, limit_deg: float = LIMIT_DEG, m
     height = connection_fields.height_functions(snake, grid)[..., 0]
     deg = np.degrees(grid)
     mesh = ax.pcolormesh(deg[..., 0], deg[..., 1], np.ma.masked_invalid(height), cmap="PuOr_r",
-                         norm=_height_norm(height), shading="auto", zorder=0)
+                         norm=height_norm(height), shading="auto", zorder=0)
     draw_singular_set(ax, snake, math.radians(view), label=r"$D = 0$")
     distance = np.degrees(connection_fields.distance_to_singular_set(snake, grid))
     margin = ax.contour(deg[..., 0], deg[..., 1], distance, levels=[margin_deg], colors="0.2", linestyles=":",

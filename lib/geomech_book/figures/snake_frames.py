@@ -14,7 +14,7 @@ import numpy as np
 
 from geomech.validation import as_array, require_instance
 from geomech_book.demos import snake_geometry
-from geomech_book.drawing import LINK_COLORS, SnakeArtist, _as_pose, link_segments
+from geomech_book.drawing import LINK_COLORS, SnakeArtist, as_pose, link_segments
 from geomech_book.plotting import pyplot, OKABE_ITO, arc, arrow, draw_frame, new_axes
 from geomech.se2 import SE2
 from geomech.locomotion.snake import KinematicSnake
@@ -71,7 +71,7 @@ def snake_figure(snake: KinematicSnake | None = None, alpha=None, g_body=None, *
     snake = KinematicSnake.paper() if snake is None else require_instance(snake, KinematicSnake, "snake", where=where)
     if alpha is None:
         alpha = 0.45 * (-1.0) ** np.arange(snake.n_joints)
-    g = _as_pose(g_body, where)
+    g = as_pose(g_body, where)
     plt = pyplot()
     lim = _limits(snake.frames(alpha, g), pad=0.45 * float(np.mean(snake.link_lengths)))
     fig, ax = plt.subplots(figsize=_figsize(lim) if figsize is None else figsize)
@@ -121,7 +121,7 @@ def figure6(alpha=FIGURE_ALPHA, g_body=FIGURE_POSE, L: float = 1.0):
         ``fig.angles`` (``{"alpha1": (centre, start, sweep), ...}``, the drawn arcs).
     """
     snake = KinematicSnake.paper(L)
-    g = _as_pose(g_body, "figure6")
+    g = as_pose(g_body, "figure6")
     plt = pyplot()
     lim = _limits({**snake.frames(alpha, g), "O": SE2.identity()}, pad=0.55 * L)
     fig, ax = plt.subplots(figsize=_figsize(lim, 7.5))
@@ -208,7 +208,7 @@ def fibre_figure(alpha=FIGURE_ALPHA, poses=((-1.6, -0.6, -0.4), (0.4, 0.9, 0.9),
     fibre, section = [], []
     for xyt in poses:
         art = SnakeArtist(axes[0], snake, frames=("g",), axles=False, labels=False)
-        fibre.append(art.update(alpha, _as_pose(xyt, "fibre_figure"))["frames"])
+        fibre.append(art.update(alpha, as_pose(xyt, "fibre_figure"))["frames"])
     for a in shapes:
         art = SnakeArtist(axes[1], snake, frames=("g",), axles=False, labels=False)
         fr = art.update(a)["frames"]
@@ -227,7 +227,7 @@ def fibre_figure(alpha=FIGURE_ALPHA, poses=((-1.6, -0.6, -0.4), (0.4, 0.9, 0.9),
     fig.snake = snake
     fig.fibre = fibre
     fig.section = section
-    fig.poses = [_as_pose(p, "fibre_figure") for p in poses]
+    fig.poses = [as_pose(p, "fibre_figure") for p in poses]
     plt.close(fig)
     return fig
 

@@ -29,6 +29,7 @@ __all__ = [
     "PHASES",
     "PHASE_LABELS",
     "GAIT_COLORS",
+    "height_norm",
     "paper_gaits",
     "figure8",
     "figure9",
@@ -53,7 +54,7 @@ _TEX = {"x": "x", "y": "y", "theta": r"\theta"}
 
 
 
-def _height_norm(Z):
+def height_norm(Z):
     """A symmetric logarithmic colour scale for a function that diverges on the singular set."""
     from matplotlib.colors import SymLogNorm
 
@@ -188,7 +189,7 @@ def connection_field_figure(component, gaits=None, snake: KinematicSnake | None 
         fine = connection_fields.shape_grid(np.radians(limit_deg), 161)
         height = connection_fields.height_functions(snake, fine)[..., k]
         data["height"] = height
-        norm = _height_norm(height)
+        norm = height_norm(height)
     for i, (ax, (label, gait)) in enumerate(zip(axes[0], gaits.items())):
         if height is not None:
             fd = np.degrees(fine)
@@ -301,7 +302,7 @@ def height_functions_figure(gaits=None, snake: KinematicSnake | None = None, lim
     deg = np.degrees(grid)
     fig, axes = plt.subplots(1, 3, figsize=(14.0, 4.6))
     for ax, (title, Z) in zip(axes, panels.items()):
-        m = ax.pcolormesh(deg[..., 0], deg[..., 1], np.ma.masked_invalid(Z), cmap="PuOr_r", norm=_height_norm(Z),
+        m = ax.pcolormesh(deg[..., 0], deg[..., 1], np.ma.masked_invalid(Z), cmap="PuOr_r", norm=height_norm(Z),
                           shading="auto")
         fig.colorbar(m, ax=ax, shrink=0.8)
         _label_diagonal(draw_singular_set(ax, snake, np.radians(limit_deg)))

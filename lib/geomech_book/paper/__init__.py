@@ -63,6 +63,7 @@ __all__ = [
     "EXTENSION_MODULES",
     "SECTIONS",
     "register",
+    "registered",
     "register_section",
     "latex",
     "unregister",
@@ -372,6 +373,12 @@ def register(eq: PrintedEquation, *, replace: bool = False) -> PrintedEquation:
         raise ValueError(f"register: equation {eq.number} is already registered")
     _REGISTRY[eq.number] = eq
     return eq
+
+
+def registered(number: str) -> PrintedEquation | None:
+    """The record registered as ``number`` so far, or None (unlike :func:`get`, this imports no
+    section module: a section module asks it while it registers its own records)."""
+    return _REGISTRY.get(number)
 
 
 def unregister(number: str) -> PrintedEquation:

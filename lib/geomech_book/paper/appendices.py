@@ -27,8 +27,8 @@ from geomech_book.paper.symbols import (
     delta_x,
     delta_y,
     delta_theta,
-    _c,
-    _s,
+    cos_theta,
+    sin_theta,
 )
 from geomech_book.paper.transcribe import add as _add, matrix as _M
 from geomech_book.paper.derivations import (
@@ -121,8 +121,8 @@ _add(
 )
 
 # ----------------------------------------------------------------------------- Appendix C
-_G_PRINTED_C = _M([[_c, -_s, x], [-_s, _c, y], [0, 0, 1]])  # (2,1) printed as -sin
-_G_INV_PRINTED_C = _M([[_c, _s, -x * _c - y * _s], [-_s, _c, x * _s - _c], [0, 0, 1]])
+_G_PRINTED_C = _M([[cos_theta, -sin_theta, x], [-sin_theta, cos_theta, y], [0, 0, 1]])  # (2,1) printed as -sin
+_G_INV_PRINTED_C = _M([[cos_theta, sin_theta, -x * cos_theta - y * sin_theta], [-sin_theta, cos_theta, x * sin_theta - cos_theta], [0, 0, 1]])
 _XIS_HAT_PRINTED = _M([[0, -xi_s[2], xi_s[0]], [xi_s[2], 0, xi_s[1]], [0, 0, 0]])
 _XIB_HAT_PRINTED = _M([[0, -xi_b[2], xi_b[0]], [xi_b[2], 0, xi_b[1]], [0, 0, 0]])
 _FIX_ZC = r"garbled $z_3^s$ and $\tilde\xi$ read as $\xi_3^s$ and $\xi$"
@@ -147,8 +147,8 @@ _add(
     sp.ImmutableMatrix.hstack(
         _G_INV_PRINTED_C,
         _M([
-            [-xi_s[2] * _s, -xi_s[2] * _c, -xi_s[2] * y + xi_s[0]],
-            [xi_s[2] * _c, -xi_s[2] * _s, xi_s[2] * x + xi_s[1]],
+            [-xi_s[2] * sin_theta, -xi_s[2] * cos_theta, -xi_s[2] * y + xi_s[0]],
+            [xi_s[2] * cos_theta, -xi_s[2] * sin_theta, xi_s[2] * x + xi_s[1]],
             [0, 0, 0],
         ]),
     ),
@@ -166,12 +166,12 @@ _add(
 _add(
     "(A11)", "C", "the entries A_ij of g⁻¹ ξ̂ˢ g",
     _M([
-        [-xi_s[2] * _c * _s + xi_s[2] * _s * _c,
-         -xi_s[2] * _c**2 - xi_s[2] * _s**2,
-         xi_s[0] * _c + xi_s[1] * _s + xi_s[2] * (-y * _c + x * _s)],
-        [xi_s[2] * _s**2 + xi_s[2] * _c**2,
-         xi_s[2] * _s * _c - xi_s[2] * _c * _s,
-         -xi_s[0] * _s + xi_s[1] * _c + xi_s[2] * (y * _s + x * _c)],
+        [-xi_s[2] * cos_theta * sin_theta + xi_s[2] * sin_theta * cos_theta,
+         -xi_s[2] * cos_theta**2 - xi_s[2] * sin_theta**2,
+         xi_s[0] * cos_theta + xi_s[1] * sin_theta + xi_s[2] * (-y * cos_theta + x * sin_theta)],
+        [xi_s[2] * sin_theta**2 + xi_s[2] * cos_theta**2,
+         xi_s[2] * sin_theta * cos_theta - xi_s[2] * cos_theta * sin_theta,
+         -xi_s[0] * sin_theta + xi_s[1] * cos_theta + xi_s[2] * (y * sin_theta + x * cos_theta)],
         [0, 0, 0],
     ]),
     _conj_body_from_spatial,
@@ -181,8 +181,8 @@ _add(
 _add(
     "(A12)", "C", "ξ̂ᵇ = g⁻¹ ξ̂ˢ g simplified",
     _M([
-        [0, -xi_s[2], xi_s[0] * _c + xi_s[1] * _s + xi_s[2] * (x * _s - y * _c)],
-        [xi_s[2], 0, -xi_s[0] * _s + xi_s[1] * _c + xi_s[2] * (x * _c + y * _s)],
+        [0, -xi_s[2], xi_s[0] * cos_theta + xi_s[1] * sin_theta + xi_s[2] * (x * sin_theta - y * cos_theta)],
+        [xi_s[2], 0, -xi_s[0] * sin_theta + xi_s[1] * cos_theta + xi_s[2] * (x * cos_theta + y * sin_theta)],
         [0, 0, 0],
     ]),
     _conj_body_from_spatial,
@@ -207,8 +207,8 @@ _add(
     sp.ImmutableMatrix.hstack(
         _G_PRINTED_C,
         _M([
-            [-xi_b[2] * _s, -xi_b[2] * _c, -xi_b[2] * (x * _s - y * _c) + xi_b[0]],
-            [xi_b[2] * _c, -xi_b[2] * _s, xi_b[2] * (-x * _c - y * _s) + xi_b[1]],
+            [-xi_b[2] * sin_theta, -xi_b[2] * cos_theta, -xi_b[2] * (x * sin_theta - y * cos_theta) + xi_b[0]],
+            [xi_b[2] * cos_theta, -xi_b[2] * sin_theta, xi_b[2] * (-x * cos_theta - y * sin_theta) + xi_b[1]],
             [0, 0, 0],
         ]),
     ),
@@ -225,14 +225,14 @@ _add(
 _add(
     "(A15)", "C", "the entries B_ij of g ξ̂ᵇ g⁻¹",
     _M([
-        [xi_b[2] * _c * _s - xi_b[2] * _s * _c,
-         -xi_b[2] * _c**2 - xi_b[2] * _s**2,
-         -xi_b[2] * (x * _s * _c - y * _c**2) + xi_b[0] * _c
-         + xi_b[2] * (x * _c * _s + y * _s**2) - xi_b[1] * _s],
-        [xi_b[2] * _s**2 + xi_b[2] * _c**2,
-         -xi_b[2] * _s * _c + xi_b[2] * _c * _s,
-         -xi_b[2] * (x * _s**2 - y * _s * _c) + xi_b[0] * _s
-         + xi_b[2] * (-x * _c**2 + y * _c * _s) - xi_b[1] * _c],
+        [xi_b[2] * cos_theta * sin_theta - xi_b[2] * sin_theta * cos_theta,
+         -xi_b[2] * cos_theta**2 - xi_b[2] * sin_theta**2,
+         -xi_b[2] * (x * sin_theta * cos_theta - y * cos_theta**2) + xi_b[0] * cos_theta
+         + xi_b[2] * (x * cos_theta * sin_theta + y * sin_theta**2) - xi_b[1] * sin_theta],
+        [xi_b[2] * sin_theta**2 + xi_b[2] * cos_theta**2,
+         -xi_b[2] * sin_theta * cos_theta + xi_b[2] * cos_theta * sin_theta,
+         -xi_b[2] * (x * sin_theta**2 - y * sin_theta * cos_theta) + xi_b[0] * sin_theta
+         + xi_b[2] * (-x * cos_theta**2 + y * cos_theta * sin_theta) - xi_b[1] * cos_theta],
         [0, 0, 0],
     ]),
     _conj_spatial_from_body,
@@ -249,8 +249,8 @@ _add(
 _add(
     "(A16)", "C", "ξ̂ˢ = g ξ̂ᵇ g⁻¹ simplified",
     _M([
-        [0, -xi_b[2], xi_b[0] * _c - xi_b[1] * _c + y * xi_b[2]],
-        [xi_b[2], 0, xi_b[0] * _s + xi_b[1] * _c - x * xi_b[2]],
+        [0, -xi_b[2], xi_b[0] * cos_theta - xi_b[1] * cos_theta + y * xi_b[2]],
+        [xi_b[2], 0, xi_b[0] * sin_theta + xi_b[1] * cos_theta - x * xi_b[2]],
         [0, 0, 0],
     ]),
     _conj_spatial_from_body,

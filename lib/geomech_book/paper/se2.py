@@ -16,7 +16,8 @@ from __future__ import annotations
 import sympy as sp
 
 from geomech import symbolic  # noqa: F401
-from geomech_book.paper.symbols import x, y, theta, u, v, beta, x1, y1, p_bx, p_by, _c, _s, _cb, _sb
+from geomech_book.paper.symbols import (x, y, theta, u, v, beta, x1, y1, p_bx, p_by,
+                                        cos_theta, sin_theta, cos_beta, sin_beta)
 from geomech_book.paper.transcribe import add as _add, column as _col, matrix as _M, product as _mul
 from geomech_book.paper.derivations import (
     g as _g,
@@ -31,15 +32,15 @@ __all__ = ["NUMBERS", "H_PRINTED", "FIX_THETA_BETA"]
 # ----------------------------------------------------------------------------- Section 2.3
 _add(
     "(10)", "2.3", "the rotation matrix R(θ) of SO(2)",
-    _M([[_c, -_s], [_s, _c]]),
+    _M([[cos_theta, -sin_theta], [sin_theta, cos_theta]]),
     lambda: _homogeneous_pose(0, 0, theta)[:2, :2],
     lhs_latex=r"\mathcal{R}",
 )
 
 # ----------------------------------------------------------------------------- Section 2.4
-_G_PRINTED = _M([[_c, -_s, x], [_s, _c, y], [0, 0, 1]])
+_G_PRINTED = _M([[cos_theta, -sin_theta, x], [sin_theta, cos_theta, y], [0, 0, 1]])
 #: The acting element h of paper eq. (11) as printed (used again in Section 2.9).
-H_PRINTED = _M([[_cb, -_sb, u], [_sb, _cb, v], [0, 0, 1]])
+H_PRINTED = _M([[cos_beta, -sin_beta, u], [sin_beta, cos_beta, v], [0, 0, 1]])
 #: The typographic fix of ``cos θβ`` (eqs. (11), (13), (59)).
 FIX_THETA_BETA = r"$\cos\theta\beta$, $\sin\theta\beta$ read as $\cos\beta$, $\sin\beta$"
 _FIX_THETA_SUM = (
@@ -58,8 +59,8 @@ _add(
 _add(
     "(13)", "2.4", "the left action h g",
     _M([
-        [sp.cos(theta + beta), -sp.sin(theta + beta), x * _cb - y * _sb + u],
-        [sp.sin(theta + beta), sp.cos(theta + beta), x * _sb + y * _cb + v],
+        [sp.cos(theta + beta), -sp.sin(theta + beta), x * cos_beta - y * sin_beta + u],
+        [sp.sin(theta + beta), sp.cos(theta + beta), x * sin_beta + y * cos_beta + v],
         [0, 0, 1],
     ]),
     _hg,
@@ -68,15 +69,15 @@ _add(
 )
 _add(
     "(14)", "2.4", "the coordinates of h g",
-    _M([[x * _cb - y * _sb + u, x * _sb + y * _cb + v, theta + beta]]),
+    _M([[x * cos_beta - y * sin_beta + u, x * sin_beta + y * cos_beta + v, theta + beta]]),
     lambda: symbolic.pose_coordinates(_hg()).T,
     typographic_fixes=(FIX_THETA_BETA,),
 )
 _add(
     "(16)", "2.4", "the right action g h",
     _M([
-        [sp.cos(theta + beta), -sp.sin(theta + beta), x + u * _c - v * _s],
-        [sp.sin(theta + beta), sp.cos(theta + beta), y + u * _s + v * _c],
+        [sp.cos(theta + beta), -sp.sin(theta + beta), x + u * cos_theta - v * sin_theta],
+        [sp.sin(theta + beta), sp.cos(theta + beta), y + u * sin_theta + v * cos_theta],
         [0, 0, 1],
     ]),
     _gh,
@@ -85,7 +86,7 @@ _add(
 )
 _add(
     "(17)", "2.4", "the coordinates of g h",
-    _M([[x + u * _c - v * _s, y + u * _s + v * _c, theta + beta]]),
+    _M([[x + u * cos_theta - v * sin_theta, y + u * sin_theta + v * cos_theta, theta + beta]]),
     lambda: symbolic.pose_coordinates(_gh()).T,
 )
 _VARNOTHING = sp.Symbol(r"\varnothing")
@@ -114,8 +115,8 @@ _add(
 _add(
     "(20)", "2.4", "the inverse g⁻¹ (right factor)",
     _M([
-        [_c, _s, -x1 * _c - y1 * _s],
-        [-_s, _c, x1 * _s - y1 * _c],
+        [cos_theta, sin_theta, -x1 * cos_theta - y1 * sin_theta],
+        [-sin_theta, cos_theta, x1 * sin_theta - y1 * cos_theta],
         [0, 0, 1],
     ]),
     lambda: symbolic.inverse(symbolic.se2_matrix(x1, y1, theta)),

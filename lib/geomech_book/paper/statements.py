@@ -32,7 +32,7 @@ import sympy as sp
 
 from geomech import symbolic
 from geomech_book import paper
-from geomech_book.paper import Claim, PrintedEquation, derivations
+from geomech_book.paper import Claim, PrintedEquation, derivations, transcribe
 
 __all__ = ["NUMBERS"]
 
@@ -40,12 +40,10 @@ _NUMBERS: list = []
 
 
 def _add(number, section, description, **kw) -> PrintedEquation:
+    """:func:`~geomech_book.paper.transcribe.add` for a statement: a reading unless ``kind`` says otherwise."""
     _NUMBERS.append(number)
-    if number in paper._REGISTRY:  # re-import (importlib.reload)
-        return paper._REGISTRY[number]
-    kind = kw.pop("kind", "reading")
-    printed, derived = kw.pop("printed", None), kw.pop("derived", None)
-    return paper.register(PrintedEquation(number, section, description, printed, derived, kind=kind, **kw))
+    kw.setdefault("kind", "reading")
+    return transcribe.add(number, section, description, kw.pop("printed", None), kw.pop("derived", None), **kw)
 
 
 def _quote(text: str) -> str:

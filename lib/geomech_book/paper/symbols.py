@@ -30,13 +30,14 @@ xi_b = sp.symbols("xi_1^b xi_2^b xi_3^b", real=True)
 p_bx, p_by = sp.symbols("p_x^b p_y^b", real=True)
 #: Infinitesimal coordinate changes ``delta_x, delta_y, delta_theta`` (paper eq. (A2)).
 delta_x, delta_y, delta_theta = sp.symbols("delta_x delta_y delta_theta", real=True)
-# the components of paper eq. (26)
-_h1, _h2, _g1, _g2 = sp.symbols("h_1 h_2 g_1 g_2", real=True)
+#: The components ``h = (h_1, h_2)``, ``g = (g_1, g_2)`` of paper eq. (26) (translations of R^2).
+h1, h2, g1, g2 = sp.symbols("h_1 h_2 g_1 g_2", real=True)
 
 #: The pose, the acting element and the rates as tuples.
 POSE = (x, y, theta)
 ACTOR = (u, v, beta)
 RATES = (xdot, ydot, thetadot)
-_c, _s = sp.cos(theta), sp.sin(theta)
-_cb, _sb = sp.cos(beta), sp.sin(beta)
+#: ``cos theta, sin theta`` and ``cos beta, sin beta``, as the printed matrices write them.
+cos_theta, sin_theta = sp.cos(theta), sp.sin(theta)
+cos_beta, sin_beta = sp.cos(beta), sp.sin(beta)
 

@@ -28,8 +28,9 @@ def add(number, section, description, printed, derived, **kw) -> PrintedEquation
 
     A module imported again (``importlib.reload``) finds its records registered and keeps them.
     """
-    if number in paper._REGISTRY:
-        return paper._REGISTRY[number]
+    known = paper.registered(number)
+    if known is not None:
+        return known
     return paper.register(PrintedEquation(number, section, description, printed, derived, **kw))
 
 

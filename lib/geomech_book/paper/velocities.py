@@ -35,16 +35,16 @@ from geomech_book.paper.symbols import (
     xi_theta,
     xi_s,
     xi_b,
-    _h1,
-    _h2,
-    _g1,
-    _g2,
+    h1,
+    h2,
+    g1,
+    g2,
     POSE as _POSE,
     RATES as _RATES,
-    _c,
-    _s,
-    _cb,
-    _sb,
+    cos_theta,
+    sin_theta,
+    cos_beta,
+    sin_beta,
 )
 from geomech_book.paper.transcribe import (  # noqa: F401
     add as _add, column as _col, matrix as _M, named as _sym, product as _mul,
@@ -90,8 +90,8 @@ _add(
     printed_latex=(
         r"\frac{\partial (L_h g)}{\partial g} = \frac{\partial (R_h g)}{\partial g} = "
         + latex(sp.ImmutableMatrix(
-            [[sp.Derivative(_h1 + _g1, _g1), sp.Derivative(_h1 + _g1, _g2)],
-             [sp.Derivative(_h2 + _g2, _g1), sp.Derivative(_h2 + _g2, _g2)]]))
+            [[sp.Derivative(h1 + g1, g1), sp.Derivative(h1 + g1, g2)],
+             [sp.Derivative(h2 + g2, g1), sp.Derivative(h2 + g2, g2)]]))
     ),
     error_kind="false claim",
     explanation=(
@@ -157,14 +157,14 @@ _add(
     "(50)", "2.9", "T_gL_h as the Jacobian of the printed coordinates of h g",
     sp.ImmutableMatrix([
         [sp.Derivative(f, q) for q in _POSE]
-        for f in (x * _cb - y * _sb + u, x * _sb + y * _cb + v, theta + beta)
+        for f in (x * cos_beta - y * sin_beta + u, x * sin_beta + y * cos_beta + v, theta + beta)
     ]),
     _TgLh,
     lhs_latex=r"T_g L_h = \frac{\partial (h g)}{\partial g}",
 )
 _add(
     "(51)", "2.9", "the left-lifted action T_gL_h",
-    _M([[_cb, -_sb, 0], [_sb, _cb, 0], [0, 0, 1]]),
+    _M([[cos_beta, -sin_beta, 0], [sin_beta, cos_beta, 0], [0, 0, 1]]),
     _TgLh,
     typographic_fixes=(FIX_THETA_BETA,),
     lhs_latex=r"T_g L_h",
@@ -176,8 +176,8 @@ _add(
     lhs_latex=r"(h g) g^{-1}",
 )
 _G_DOT_PRINTED = _M([
-    [-thetadot * _s, -thetadot * _c, xdot],
-    [thetadot * _c, -thetadot * _s, ydot],
+    [-thetadot * sin_theta, -thetadot * cos_theta, xdot],
+    [thetadot * cos_theta, -thetadot * sin_theta, ydot],
     [0, 0, 0],
 ])
 _add(
@@ -189,12 +189,12 @@ _add(
 _add(
     "(58)", "2.9", "the product [(h g) g⁻¹] ġ multiplied out",
     _M([
-        [-thetadot * _cb * _s - thetadot * _sb * _c,
-         -thetadot * _cb * _c + thetadot * _sb * _s,
-         -xdot * _cb - ydot * _sb],
-        [-thetadot * _sb * _s + thetadot * _cb * _c,
-         -thetadot * _sb * _c - thetadot * _cb * _s,
-         xdot * _sb + ydot * _cb],
+        [-thetadot * cos_beta * sin_theta - thetadot * sin_beta * cos_theta,
+         -thetadot * cos_beta * cos_theta + thetadot * sin_beta * sin_theta,
+         -xdot * cos_beta - ydot * sin_beta],
+        [-thetadot * sin_beta * sin_theta + thetadot * cos_beta * cos_theta,
+         -thetadot * sin_beta * cos_theta - thetadot * cos_beta * sin_theta,
+         xdot * sin_beta + ydot * cos_beta],
         [0, 0, 0],
     ]),
     _hg_matrix_velocity,
@@ -210,8 +210,8 @@ _add(
 _add(
     "(59)", "2.9", "d/dt(h g) simplified",
     _M([
-        [-thetadot * sp.sin(theta - beta), -thetadot * sp.cos(theta - beta), -xdot * _cb - ydot * _sb],
-        [thetadot * sp.cos(theta - beta), -thetadot * sp.sin(theta - beta), xdot * _sb + ydot * _cb],
+        [-thetadot * sp.sin(theta - beta), -thetadot * sp.cos(theta - beta), -xdot * cos_beta - ydot * sin_beta],
+        [thetadot * sp.cos(theta - beta), -thetadot * sp.sin(theta - beta), xdot * sin_beta + ydot * cos_beta],
         [0, 0, 1],
     ]),
     _hg_matrix_velocity,
@@ -226,7 +226,7 @@ _add(
 )
 _add(
     "(60)", "2.9", "x-component of the velocity of h g",
-    -xdot * _cb - ydot * _sb,
+    -xdot * cos_beta - ydot * sin_beta,
     lambda: _hg_coordinate_velocity()[0],
     typographic_fixes=(r"$\cos\theta\beta$ read as $\cos\beta$",),
     error_kind="sign error",
@@ -239,7 +239,7 @@ _add(
 )
 _add(
     "(61)", "2.9", "y-component of the velocity of h g",
-    xdot * _sb + ydot * _cb,
+    xdot * sin_beta + ydot * cos_beta,
     lambda: _hg_coordinate_velocity()[1],
     typographic_fixes=(r"$\sin\theta\beta$ read as $\sin\beta$",),
     lhs_latex=r"(\dot{hg})_{\dot{y}}",
@@ -258,7 +258,7 @@ _add(
 )
 _add(
     "(63)", "2.9", "the velocity of h g as T_gL_h ġ in matrix form",
-    _mul(_M([[_cb, -_sb, 0], [_sb, _cb, 0], [0, 0, 1]]), _col(xdot, ydot, thetadot)),
+    _mul(_M([[cos_beta, -sin_beta, 0], [sin_beta, cos_beta, 0], [0, 0, 1]]), _col(xdot, ydot, thetadot)),
     _hg_coordinate_velocity,
     lhs_latex=r"\begin{bmatrix} (\dot{hg})_{\dot x} \\ (\dot{hg})_{\dot y} \\ (\dot{hg})_{\dot\theta} \end{bmatrix}",
 )
@@ -293,12 +293,12 @@ _add(
 _add(
     "(70′)", "2.9", "ġ [g⁻¹(g h)] multiplied out (the unnumbered display after (70))",
     _M([
-        [-thetadot * _s * _cb - thetadot * _c * _sb,
-         thetadot * _s * _sb - thetadot * _c * _cb,
-         -u * thetadot * _s - v * thetadot * _c + xdot],
-        [thetadot * _c * _cb - thetadot * _s * _sb,
-         -thetadot * _c * _sb - thetadot * _s * _cb,
-         u * thetadot * _c - v * thetadot * _s + ydot],
+        [-thetadot * sin_theta * cos_beta - thetadot * cos_theta * sin_beta,
+         thetadot * sin_theta * sin_beta - thetadot * cos_theta * cos_beta,
+         -u * thetadot * sin_theta - v * thetadot * cos_theta + xdot],
+        [thetadot * cos_theta * cos_beta - thetadot * sin_theta * sin_beta,
+         -thetadot * cos_theta * sin_beta - thetadot * sin_theta * cos_beta,
+         u * thetadot * cos_theta - v * thetadot * sin_theta + ydot],
         [0, 0, 1],
     ]),
     _gh_matrix_velocity,
@@ -314,9 +314,9 @@ _add(
     "(73)", "2.9", "d/dt(g h) simplified",
     _M([
         [-thetadot * sp.sin(theta + beta), -thetadot * sp.cos(theta + beta),
-         xdot - (u * _s + v * _c) * thetadot],
+         xdot - (u * sin_theta + v * cos_theta) * thetadot],
         [thetadot * sp.cos(theta + beta), -thetadot * sp.sin(theta + beta),
-         ydot + (u * _c - v * _s) * thetadot],
+         ydot + (u * cos_theta - v * sin_theta) * thetadot],
         [0, 0, 1],
     ]),
     _gh_matrix_velocity,
@@ -327,13 +327,13 @@ _add(
 )
 _add(
     "(74)", "2.9", "x-component of the velocity of g h",
-    xdot - (u * _s + v * _c) * thetadot,
+    xdot - (u * sin_theta + v * cos_theta) * thetadot,
     lambda: _gh_coordinate_velocity()[0],
     lhs_latex=r"(\dot{gh})_{\dot{x}}",
 )
 _add(
     "(75)", "2.9", "y-component of the velocity of g h",
-    ydot + (u * _c - v * _s) * thetadot,
+    ydot + (u * cos_theta - v * sin_theta) * thetadot,
     lambda: _gh_coordinate_velocity()[1],
     typographic_fixes=(r"label $(g\dot{h})_{\dot y}$ read as $(\dot{gh})_{\dot y}$",),
     lhs_latex=r"(\dot{gh})_{\dot{y}}",
@@ -352,8 +352,8 @@ _add(
     lhs_latex=r"(\dot{gh})_{\dot{\theta}}",
 )
 _M77 = _M([
-    [1, 0, xdot - (u * _s - v * _c) * thetadot],
-    [0, 1, ydot - (u * _c - v * _s) * thetadot],
+    [1, 0, xdot - (u * sin_theta - v * cos_theta) * thetadot],
+    [0, 1, ydot - (u * cos_theta - v * sin_theta) * thetadot],
     [0, 0, 1],
 ])
 _add(
@@ -373,8 +373,8 @@ _add(
 _add(
     "(78)", "2.9", "the right-lifted action T_gR_h",
     _M([
-        [1, 0, xdot - (u * _s + v * _c) * thetadot],
-        [0, 1, ydot + (u * _c - v * _s) * thetadot],
+        [1, 0, xdot - (u * sin_theta + v * cos_theta) * thetadot],
+        [0, 1, ydot + (u * cos_theta - v * sin_theta) * thetadot],
         [0, 0, 1],
     ]),
     _TgRh,
@@ -409,7 +409,7 @@ _add(
 )
 
 # ----------------------------------------------------------------------------- Section 2.10
-_TGRH_PRINTED = _M([[1, 0, -(u * _s + v * _c)], [0, 1, u * _c - v * _s], [0, 0, 1]])
+_TGRH_PRINTED = _M([[1, 0, -(u * sin_theta + v * cos_theta)], [0, 1, u * cos_theta - v * sin_theta], [0, 0, 1]])
 _add(
     "(82)", "2.10", "the velocity of g h by standard kinematics",
     _mul(_TGRH_PRINTED, _col(xdot, ydot, thetadot)),
@@ -420,7 +420,7 @@ _add(
     "(83)", "2.10", "T_gR_h as the Jacobian of the printed coordinates of g h",
     sp.ImmutableMatrix([
         [sp.Derivative(f, q) for q in _POSE]
-        for f in (x + u * _c - v * _s, y + u * _s + v * _c, theta + beta)
+        for f in (x + u * cos_theta - v * sin_theta, y + u * sin_theta + v * cos_theta, theta + beta)
     ]),
     _TgRh,
     lhs_latex=r"T_g R_h = \frac{\partial (g h)}{\partial g}",
@@ -450,7 +450,7 @@ _FIX_Z93 = r"garbled symbols $\tilde\zeta_2^s$, $z_2^b$ read as $\xi_2^s$, $\xi_
 _add(
     "(91)", "2.10", "the body velocity from the spatial velocity, ξᵇ = g⁻¹ ξˢ g",
     _mul(
-        _M([[_c, _s, x * _c - y * _s], [-_s, _c, x * _s + _c], [0, 0, 1]]),
+        _M([[cos_theta, sin_theta, x * cos_theta - y * sin_theta], [-sin_theta, cos_theta, x * sin_theta + cos_theta], [0, 0, 1]]),
         _col(*xi_s),
     ),
     lambda: symbolic.vee(_conj_body_from_spatial()),
@@ -466,12 +466,12 @@ _add(
 )
 _add(
     "(93)", "2.10", "the spatial velocity from the body velocity, ξˢ = g ξᵇ g⁻¹",
-    _mul(_M([[_c, -_s, y], [_s, _c, -x], [0, 0, 1]]), _col(*xi_b)),
+    _mul(_M([[cos_theta, -sin_theta, y], [sin_theta, cos_theta, -x], [0, 0, 1]]), _col(*xi_b)),
     lambda: symbolic.vee(_conj_spatial_from_body()),
     typographic_fixes=(_FIX_Z93,),
     lhs_latex=r"\begin{bmatrix} \xi_1^s \\ \xi_2^s \\ \xi_3^s \end{bmatrix}",
 )
-_AD_PRINTED = _M([[_c, -_s, y], [_s, _c, -x], [0, 0, 1]])
+_AD_PRINTED = _M([[cos_theta, -sin_theta, y], [sin_theta, cos_theta, -x], [0, 0, 1]])
 _add(
     "(94)", "2.10", "the adjoint matrix Ad_g",
     _AD_PRINTED,
@@ -479,7 +479,7 @@ _add(
     lhs_latex=r"\mathrm{Ad}_g",
 )
 _SHEAR_95 = _M([[1, 0, y], [0, 1, -x], [0, 0, 1]])
-_ROT_95 = _M([[_c, -_s, 0], [_s, _c, 0], [0, 0, 1]])
+_ROT_95 = _M([[cos_theta, -sin_theta, 0], [sin_theta, cos_theta, 0], [0, 0, 1]])
 _XI_COL = _col(xi_x, xi_y, xi_theta)
 _add(
     "(95)", "2.10", "ξˢ = Ad_g ξ as the product of the two printed factors",
@@ -519,7 +519,7 @@ _add(
     ),
     inconsistent_with=("(95) factors", "(87)"),
 )
-_ROT_T_97 = _M([[_c, _s, 0], [-_s, _c, 0], [0, 0, 1]])
+_ROT_T_97 = _M([[cos_theta, sin_theta, 0], [-sin_theta, cos_theta, 0], [0, 0, 1]])
 _SHEAR_97 = _M([[1, 0, -y], [0, 1, x], [0, 0, 1]])
 _add(
     "(97)", "2.10", "ξ = Ad_g⁻¹ ξˢ as the product of the two printed factors",
@@ -541,7 +541,7 @@ _add(
 )
 _add(
     "(98)", "2.10", "the inverse adjoint matrix Ad_g⁻¹",
-    _M([[_c, _s, x * _s - y * _c], [-_s, _c, x * _c + y * _s], [0, 0, 1]]),
+    _M([[cos_theta, sin_theta, x * sin_theta - y * cos_theta], [-sin_theta, cos_theta, x * cos_theta + y * sin_theta], [0, 0, 1]]),
     _Ad_inv,
     typographic_fixes=(
         r"$x\sin\theta\theta$ read as $x\sin\theta$",
