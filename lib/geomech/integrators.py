@@ -34,8 +34,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from geomech.validation import as_array, broadcast_batch, positive_integer, real_number, require_se2
-from geomech.se2 import SE2, _bracket_components, _no_overflow, _pairwise_scan, bracket, right_jacobian_inverse
+from geomech.validation import as_array, broadcast_batch, no_overflow, positive_integer, real_number, require_se2
+from geomech.se2 import SE2, _bracket_components, _pairwise_scan, bracket, right_jacobian_inverse
 
 __all__ = ["rkmk4_increments", "magnus6_increments", "GAUSS3_NODES",
            "compose_increments", "integrate_body_velocity", "lie_euler"]
@@ -135,7 +135,7 @@ def magnus6_increments(xi_1, xi_2, xi_3, h) -> np.ndarray:
         array([0.1 , 0.  , 0.05])
     """
     (x1, x2, x3), h = _checked_samples({"xi_1": xi_1, "xi_2": xi_2, "xi_3": xi_3}, h, "magnus6_increments")
-    with _no_overflow("magnus6_increments"):
+    with no_overflow("magnus6_increments"):
         return _magnus6(x1, x2, x3, h)
 
 
@@ -242,7 +242,7 @@ def integrate_body_velocity(xi_fun, t0: float, t1: float, steps: int, g0: SE2 | 
         om = rkmk4_increments(xi[0:-1:2], xi[1::2], xi[2::2], h)
     else:
         xi = _sample_body_velocity(xi_fun, (t[:-1, None] + h * GAUSS3_NODES).reshape(-1), where).reshape(-1, 3, 3)
-        with _no_overflow(where):
+        with no_overflow(where):
             om = _magnus6(xi[:, 0], xi[:, 1], xi[:, 2], h)
     g, theta = compose_increments(g0, om)
     return t, g, theta

@@ -36,7 +36,7 @@ import numbers
 
 import numpy as np
 
-from geomech.validation import as_array, broadcast_batch, positive_integer, require_instance, require_se2, tolerance
+from geomech.validation import as_array, broadcast_batch, no_overflow, positive_integer, require_instance, require_se2, tolerance
 
 __all__ = ["SE2", "hat", "vee", "bracket", "ad", "interpolate", "right_jacobian", "left_jacobian",
            "right_jacobian_inverse", "left_jacobian_inverse", "RIGID_ATOL"]
@@ -44,19 +44,6 @@ __all__ = ["SE2", "hat", "vee", "bracket", "ad", "interpolate", "right_jacobian"
 #: Default tolerance of :meth:`SE2.from_matrix`, :func:`vee` and the constructor when they
 #: decide whether a matrix (or a ``(cos, sin)`` pair) belongs to SE(2) or se(2).
 RIGID_ATOL = 1e-9
-
-
-def _no_overflow(where: str):
-    """Decorator: an overflow (or ``inf - inf``) inside an operation raises ``OverflowError`` naming ``where``.
-
-    Inputs are finite (checked on the way in), so an overflow means that the true result
-    exceeds the float64 range; ``np.errstate`` reports it at the ufunc that met it.
-    """
-
-    def raise_overflow(kind: str, flag: int):
-        raise OverflowError(f"{where}: the result exceeds the float64 range (|value| > 1.8e308)")
-
-    return np.errstate(over="call", invalid="call", call=raise_overflow)
 
 
 def _as_complex_pairs(p: np.ndarray) -> np.ndarray:
@@ -267,7 +254,7 @@ class SE2:
         return _wrap(np.stack([c / norm, s / norm, m[..., 0, 2], m[..., 1, 2]], axis=-1).view(np.complex128))
 
     @classmethod
-    @_no_overflow("SE2.exp")
+    @no_overflow("SE2.exp")
     def exp(cls, xi) -> "SE2":
         r"""The exponential map ``exp: se(2) -> SE(2)`` in closed form (paper eqs. (44)-(49)).
 
@@ -347,7 +334,7 @@ class SE2:
         return _wrap(self._z.reshape(batch + (2,)))
 
     @classmethod
-    @_no_overflow("SE2.cumprod")
+    @no_overflow("SE2.cumprod")
     def cumprod(cls, increments, axis: int = 0, start: "SE2 | None" = None) -> "SE2":
         r"""The running products ``g_k = start @ d_0 @ ... @ d_k`` along a batch axis (as ``np.cumprod``).
 
@@ -452,7 +439,7 @@ class SE2:
         return m
 
     # ------------------------------------------------------------------ group operations
-    @_no_overflow("SE2 @")
+    @no_overflow("SE2 @")
     def __matmul__(self, other):
         """``g @ h`` composes (paper eqs. (12)-(16)); ``g @ points`` acts (paper eq. (19)).
 
@@ -474,7 +461,7 @@ class SE2:
     def __rmatmul__(self, other):
         raise TypeError("an array cannot act on an SE2 from the left; write g @ points (points of shape (..., 2))")
 
-    @_no_overflow("SE2.inverse")
+    @no_overflow("SE2.inverse")
     def inverse(self) -> "SE2":
         """The inverse ``g^-1`` (paper eq. (20)): ``(R, p)^-1 = (R^T, -R^T p)``, i.e. ``(conj(r), -conj(r) t)``."""
         z = self._z
@@ -484,7 +471,7 @@ class SE2:
         np.negative(out[..., 1], out=out[..., 1])  # -conj(r) t
         return _wrap(out)
 
-    @_no_overflow("SE2.log")
+    @no_overflow("SE2.log")
     def log(self) -> np.ndarray:
         r"""The logarithm ``log: SE(2) -> se(2)``, inverse of :meth:`exp` (paper eqs. (44)-(49)), shape ``(..., 3)``.
 
@@ -660,7 +647,7 @@ def _elements(elements, where: str) -> list:
     return elements
 
 
-@_no_overflow("interpolate")
+@no_overflow("interpolate")
 def interpolate(a: SE2, b: SE2, s) -> SE2:
     r"""The pose at fraction ``s`` of the geodesic from ``a`` to ``b``, ``a exp(s log(a^-1 b))``.
 
@@ -687,7 +674,7 @@ def interpolate(a: SE2, b: SE2, s) -> SE2:
 def _jacobian(xi, where: str, left: bool, inverse: bool) -> np.ndarray:
     """``J_r``, ``J_l``, ``J_r^-1`` or ``J_l^-1`` of ``xi`` from their complex form (see :func:`right_jacobian`)."""
     xi = as_array(xi, "xi", (3,), where=where)
-    with _no_overflow(where):
+    with no_overflow(where):
         half = 0.5 * xi[..., 2]
         s = _sin_over(half, np.sin(half))
         p, q = _theta_minus_sin_over_sq(xi[..., 2]), 0.5 * s * s  # (theta - sin)/theta^2, (1 - cos)/theta^2
@@ -838,7 +825,7 @@ def _bracket_components(xi: np.ndarray, eta: np.ndarray, batch: tuple) -> np.nda
     return out
 
 
-@_no_overflow("bracket")
+@no_overflow("bracket")
 def bracket(xi, eta) -> np.ndarray:
     """The Lie bracket of se(2): ``vee(hat(xi) @ hat(eta) - hat(eta) @ hat(xi))``, shape ``(..., 3)``.
 

@@ -12,7 +12,8 @@ or a numpy broadcasting error from deep inside. One helper per kind of input:
 * real scalars: :func:`real_number`, :func:`positive_number`, :func:`tolerance` (``atol``,
   ``rtol``), :func:`step_size` (finite-difference and integration steps);
 * counts: :func:`positive_integer`;
-* user callbacks: :func:`require_callable`, :func:`callback_result`.
+* user callbacks: :func:`require_callable`, :func:`callback_result`;
+* results: :func:`no_overflow` (an overflow raises, never a silent inf or NaN).
 
 Real input means any ``numbers.Real`` except ``bool`` (Python ``int`` of any size that fits a
 float, ``fractions.Fraction``, numpy scalars) and arrays of them; complex input is refused,
@@ -37,7 +38,7 @@ import numpy as np
 __all__ = [
     "as_array", "broadcast_batch", "check_finite", "is_real_number", "require_instance", "require_se2",
     "require_snake", "require_gait", "real_number", "positive_number", "tolerance", "step_size",
-    "MIN_RELATIVE_STEP", "positive_integer", "require_callable", "callback_result",
+    "MIN_RELATIVE_STEP", "positive_integer", "require_callable", "callback_result", "no_overflow",
 ]
 
 _FLOAT64 = np.dtype(np.float64)
@@ -357,3 +358,21 @@ def callback_result(value, name: str, trailing: tuple = (), *, where: str = "") 
         ValueError: g: the value returned by callback 'f' contains 1 non-finite value(s) (NaN or inf); expected finite real numbers
     """
     return _check_array(value, f"the value returned by callback {name!r}", tuple(trailing), where)
+
+
+def no_overflow(where: str):
+    """Guard (a decorator, or ``with``): an overflow or ``inf - inf`` inside raises ``OverflowError`` naming ``where``.
+
+    With inputs checked finite, an overflow means that the true result exceeds the float64 range.
+
+    Example:
+        >>> with no_overflow("f"):
+        ...     np.array([1e308]) * 10
+        Traceback (most recent call last):
+            ...
+        OverflowError: f: the result exceeds the float64 range (|value| > 1.8e308)
+    """
+
+    def raise_overflow(kind: str, flag: int):  # np.errstate calls it at the ufunc that met the overflow
+        raise OverflowError(f"{where}: the result exceeds the float64 range (|value| > 1.8e308)")
+    return np.errstate(over="call", invalid="call", call=raise_overflow)
