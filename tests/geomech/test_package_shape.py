@@ -66,3 +66,27 @@ def test_no_module_imports_another_modules_private_names():
             found |= _private_imports(path, root)
     assert found - CHECKED_ARRAY_KERNELS == set(), sorted(found - CHECKED_ARRAY_KERNELS)
     assert found >= CHECKED_ARRAY_KERNELS, "a kernel left the list's module: update CHECKED_ARRAY_KERNELS and CONTRIBUTING"
+
+
+MAX_LOGIC_LINES = 60  # issue 11: "no function in the library longer than about 60 lines of logic"
+
+
+def _logic_lines(node: ast.FunctionDef, lines: list) -> int:
+    """The function's non-blank, non-comment lines after its docstring (nested functions included)."""
+    body = node.body
+    has_docstring = isinstance(body[0], ast.Expr) and isinstance(body[0].value, ast.Constant) and isinstance(body[0].value.value, str)
+    if has_docstring and len(body) == 1:
+        return 0
+    start = body[1].lineno if has_docstring else body[0].lineno
+    return sum(1 for line in lines[start - 1:node.end_lineno] if line.strip() and not line.strip().startswith("#"))
+
+
+def test_no_library_function_has_more_than_60_lines_of_logic():
+    lengths = {}
+    for path in _modules():
+        text = path.read_text(encoding="utf-8")
+        for node in ast.walk(ast.parse(text)):
+            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                lengths[f"{path.relative_to(LIBRARY)}:{node.lineno} {node.name}"] = _logic_lines(node, text.splitlines())
+    assert len(lengths) > 100 and max(lengths.values()) > 20, "the count found no functions (or only trivial ones)"
+    assert {name: n for name, n in lengths.items() if n > MAX_LOGIC_LINES} == {}
