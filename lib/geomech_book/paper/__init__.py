@@ -33,7 +33,10 @@ The subsystem, by the paper's sections (each module listed once, in :data:`EXTEN
   :mod:`~geomech_book.paper.printed_tex` (each tagged display as typeset in the article, typos
   included: :attr:`PrintedEquation.typeset`).
 
-A record is registered in one way, :func:`register` (sections with :func:`register_section`);
+A record is registered in one way: every section module calls
+:func:`geomech_book.paper.transcribe.add`, which calls :func:`register` once (and, when the
+module is imported again, returns the record already registered); sections are added with
+:func:`register_section`.
 :mod:`geomech_book.errata` is the one comparison engine, and renders the report.
 
 Example:

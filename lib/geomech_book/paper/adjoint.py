@@ -29,11 +29,9 @@ import sympy as sp
 
 from geomech import symbolic
 from geomech_book.paper import derivations
-from geomech_book.paper.transcribe import named as _sym
+from geomech_book.paper.transcribe import add as _add, named as _sym
 from geomech_book.paper import (
     Claim,
-    PrintedEquation,
-    register,
     theta,
     thetadot,
     x,
@@ -106,7 +104,7 @@ def _claims_85():
     ]
 
 
-register(PrintedEquation(
+_add(
     "(85) frame", "2.10",
     "the claim that the spatial velocity ξˢ is represented in the body's local coordinate system",
     sp.Eq(_sym(r"(\xi^s_1, \xi^s_2)", 2, 1),
@@ -123,24 +121,24 @@ register(PrintedEquation(
         "through the origin in world (inertial) axes; in body axes it would be R(θ)^T ṗ_O, "
         "which differs unless θ = 0."
     ),
-))
-register(PrintedEquation(
+)
+_add(
     "(89)", "2.10", "g ξᵇ = ξˢ g: both sides are ġ (ξ as se(2) matrices)",
     sp.Eq(sp.MatMul(_sym("g"), _sym(r"\xi^b")), sp.MatMul(_sym(r"\xi^s"), _sym("g")), evaluate=False),
     _claims_89,
     kind="claim",
-))
-register(PrintedEquation(
+)
+_add(
     "(90)", "2.10", "ξ̂ᵇ = g⁻¹ ξ̂ˢ g (conjugation)",
     sp.Eq(_sym(r"\hat\xi^b"), sp.MatMul(sp.Inverse(_sym("g")), _sym(r"\hat\xi^s"), _sym("g")),
           evaluate=False),
     _claims_90,
     kind="claim",
     typographic_fixes=(r"$\tilde\xi^b$, $\tilde\xi^s$ in (90) read as $\hat\xi^b$, $\hat\xi^s$",),
-))
-register(PrintedEquation(
+)
+_add(
     "(92)", "2.10", "ξ̂ˢ = g ξ̂ᵇ g⁻¹ (conjugation)",
     sp.Eq(_sym(r"\xi^s"), sp.MatMul(_sym("g"), _sym(r"\xi^b"), sp.Inverse(_sym("g"))), evaluate=False),
     _claims_92,
     kind="claim",
-))
+)

@@ -37,9 +37,9 @@ import sympy as sp
 
 from geomech_book import paper
 from geomech_book.paper import derivations
-from geomech_book.paper.transcribe import named as _sym
+from geomech_book.paper.transcribe import add, named as _sym
 from geomech import symbolic
-from geomech_book.paper import Claim, PrintedEquation
+from geomech_book.paper import Claim
 
 __all__ = ["NUMBERS", "lifted_action_from_velocities"]
 
@@ -139,8 +139,6 @@ _XIS = r"\hat\xi^s\ (\xi^s = T_g R_{g^{-1}}\dot g)"
 
 
 def _register_all() -> None:
-    add = lambda *a, **k: paper.register(PrintedEquation(*a, **k))  # noqa: E731
-
     # ------------------------------------------------------------------------- Section 2.7
     add(
         "(24)", "2.7", "the left-lifted action is the differential of L_h",

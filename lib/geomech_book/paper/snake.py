@@ -49,7 +49,7 @@ import sympy as sp
 from geomech_book import paper
 from geomech.symbolic import snake as snake_symbolic
 from geomech import symbolic
-from geomech_book.paper import Claim, PrintedEquation, derivations
+from geomech_book.paper import Claim, PrintedEquation, derivations, transcribe
 from geomech_book.paper.transcribe import column as _col, matrix as _M, named as _sym
 
 __all__ = ["NUMBERS", "y_acceleration_at_start"]
@@ -215,7 +215,7 @@ _NUMBERS: list = []
 
 def _add(number, section, description, printed, derived, **kw) -> PrintedEquation:
     _NUMBERS.append(number)
-    return paper.register(PrintedEquation(number, section, description, printed, derived, **kw))
+    return transcribe.add(number, section, description, printed, derived, **kw)
 
 
 # ----------------------------------------------------------------------------- transcriptions
