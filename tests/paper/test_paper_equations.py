@@ -396,3 +396,21 @@ def test_erratum_and_correct_ticks_for_the_chapters():
         errata.correct_ticks(["(999)"])
     with pytest.raises(ValueError, match="unknown section"):
         errata.correct_ticks("9.9")
+
+
+def test_every_section_module_registers_through_transcribe_add():
+    """One way to register a record: only ``transcribe.add`` calls ``paper.register`` (issue 11)."""
+    import ast
+    from pathlib import Path
+
+    package = Path(paper.__file__).parent
+    callers = set()
+    for path in sorted(package.glob("*.py")):
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if isinstance(node, ast.Call):
+                name = node.func.attr if isinstance(node.func, ast.Attribute) else getattr(node.func, "id", None)
+                if name == "register":
+                    callers.add(path.name)
+    assert callers == {"transcribe.py"}, callers
+    for module in paper.EXTENSION_MODULES:
+        assert "transcribe" in Path(__import__(module, fromlist=["_"]).__file__).read_text(encoding="utf-8"), module
