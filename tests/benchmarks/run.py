@@ -314,15 +314,61 @@ def bench_errata(rep: Report, quick: bool):
     t0 = time.perf_counter()
     client.execute()
     seconds = time.perf_counter() - t0
-    rep.results["errata"] = {"seconds": r4(seconds), "load_average": load_average()}
+    rep.results["errata"] = {"seconds": r4(seconds), "load_average": load_average(), "phases": _errata_phases()}
     rep.target("errata_appendix", "execute the errata appendix (nbclient, kernel start included)", seconds, 5.0,
                "<=", unit="s", group="book")
 
 
-def _timed(cmd: list) -> tuple:
+# The appendix's work, phase by phase, in a fresh kernel of its own (the outermost sympy.simplify calls timed).
+_ERRATA_PROBE = """\
+import time
+t0 = time.perf_counter()
+import sympy
+from geomech_book import errata
+t1 = time.perf_counter()
+_simplify, _spent = sympy.simplify, [0.0]
+def _timed_simplify(*args, **kwargs):
+    start = time.perf_counter()
+    try:
+        return _simplify(*args, **kwargs)
+    finally:
+        _spent[0] += time.perf_counter() - start
+sympy.simplify = _timed_simplify
+t2 = time.perf_counter()
+errata.check_all()
+t3 = time.perf_counter()
+errata.errata_markdown(), errata.summary()
+t4 = time.perf_counter()
+print(repr({"imports": t1 - t0, "verdicts": t3 - t2, "report": t4 - t3, "simplify": _spent[0]}))
+"""
+
+
+def _errata_phases() -> dict:
+    """Seconds of the appendix's phases: kernel start (and messaging), imports, the verdicts of every record
+    (derivations and comparisons), the report; and how much of the last two was spent in ``sympy.simplify``."""
+    import ast
+    import nbformat
+    from nbclient import NotebookClient
+
+    nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(_ERRATA_PROBE)])
+    t0 = time.perf_counter()
+    NotebookClient(nb, timeout=600, kernel_name="python3", resources={"metadata": {"path": str(ERRATA.parent)}}).execute()
+    wall = time.perf_counter() - t0
+    seconds = ast.literal_eval(nb.cells[0].outputs[0].text)
+    seconds["kernel_start"] = wall - (seconds["imports"] + seconds["verdicts"] + seconds["report"])
+    return {label: r4(seconds[key]) for key, label in ERRATA_PHASES.items()}
+
+
+#: The errata appendix's phases, as the report names them (the last one is part of the two before it).
+ERRATA_PHASES = {"kernel_start": "kernel start (and messaging)", "imports": "imports (sympy, geomech_book.errata)",
+                 "verdicts": "verdicts: every record derived and compared", "report": "the report (tables, LaTeX)",
+                 "simplify": "of the verdicts and the report: in sympy.simplify"}
+
+
+def _timed(cmd: list, **extra_env) -> tuple:
     """Run ``cmd`` (a make target) as a user would: without the benchmark's own environment
     (``make bench`` sets MPLBACKEND=Agg, which the chapters' kernels would inherit)."""
-    env = {k: v for k, v in os.environ.items() if k not in ("MPLBACKEND", "GEOMSTATS_BACKEND")}
+    env = {k: v for k, v in os.environ.items() if k not in ("MPLBACKEND", "GEOMSTATS_BACKEND")} | extra_env
     t0 = time.perf_counter()
     proc = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT, env=env)
     lines = (proc.stdout + proc.stderr).strip().splitlines()
@@ -338,9 +384,33 @@ def bench_book(rep: Report, quick: bool):
     rep.results["book_build"] = {"seconds": r4(seconds), "ok": ok, "log_tail": tail, "load_average": load_average()}
     rep.target("book_build", "a clean `make book` (every chapter executed, strict build)", seconds, 150, "<=", unit="s", group="book",
                details={"ok": ok})
-    seconds, ok, tail = _timed(["make", "test"])
-    rep.results["make_test"] = {"seconds": r4(seconds), "ok": ok, "log_tail": tail, "load_average": load_average()}
+    junit = ROOT / "_build" / "bench-make-test.xml"
+    seconds, ok, tail = _timed(["make", "test"], PYTEST_ADDOPTS=f"--junitxml={junit}")
+    rep.results["make_test"] = {"seconds": r4(seconds), "ok": ok, "log_tail": tail, "load_average": load_average(),
+                                "test_seconds_by_part": _test_seconds_by_part(junit)}
     rep.target("make_test", "`make test`", seconds, 480, "<=", unit="s", group="book", details={"ok": ok})
+
+
+#: The parts of `make test`, by where a test lives (the first matching prefix of its file or class path).
+TEST_PARTS = (("book/", "chapters under nbval (every cell re-run, outputs compared)"),
+              ("tests/live", "every chapter in JupyterLab, its sliders moved; the Voila app"),
+              ("tests/browser", "the built site in Chromium"), ("tests/paper", "the article as data"),
+              ("tests/book", "the book package: figures, explorers, chapter helpers"),
+              ("tests/geomech", "the library"), ("lib/", "docstring examples"))
+
+
+def _test_seconds_by_part(junit: Path) -> dict:
+    """Seconds of test time (summed over the xdist workers, set-up and tear-down included) per part of the suite."""
+    import xml.etree.ElementTree as ElementTree
+
+    if not junit.is_file():
+        return {}
+    parts = dict.fromkeys([label for _, label in TEST_PARTS] + ["other"], 0.0)
+    for case in ElementTree.parse(junit).iter("testcase"):
+        where = (case.get("file") or case.get("classname", "").replace(".", "/")).removeprefix("./")
+        label = next((label for prefix, label in TEST_PARTS if where.startswith(prefix)), "other")
+        parts[label] += float(case.get("time", 0.0))
+    return {k: r4(v) for k, v in parts.items() if v}
 
 
 # --------------------------------------------------------------------------- report
@@ -381,8 +451,23 @@ def render_markdown(data: dict) -> str:
         lines += ["", "## Explorers: control change and full rebuild (ms, median, with the PNG)", "",
                   "| explorer | change | rebuild | ratio |", "| --- | --- | --- | --- |"]
         lines += [f"| {k} | {fmt(v['change_ms'])} | {fmt(v['rebuild_ms'])} | {fmt(v['ratio'])} |" for k, v in e.items()]
+    lines += _breakdown_lines(data["results"])
     lines += ["", "## Method", "", data["method"], ""]
     return "\n".join(lines)
+
+
+def _breakdown_lines(results: dict) -> list:
+    """The tables of where the errata appendix and `make test` spend their time (if measured)."""
+    lines = []
+    phases = results.get("errata", {}).get("phases")
+    if phases:
+        lines += ["", "## The errata appendix, phase by phase (s)", "", "| phase | seconds |", "| --- | --- |"]
+        lines += [f"| {label} | {fmt(value)} |" for label, value in phases.items()]
+    parts = results.get("make_test", {}).get("test_seconds_by_part")
+    if parts:
+        lines += ["", "## `make test`: test seconds by part (summed over the workers)", "", "| part | seconds |",
+                  "| --- | --- |"] + [f"| {k} | {fmt(v)} |" for k, v in sorted(parts.items(), key=lambda kv: -kv[1])]
+    return lines
 
 
 METHOD = (
