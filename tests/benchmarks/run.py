@@ -306,14 +306,9 @@ def bench_import(rep: Report, quick: bool):
 # --------------------------------------------------------------------------- wall-clock goals
 def bench_errata(rep: Report, quick: bool):
     import nbformat
-    from nbclient import NotebookClient
 
     print(f"executing {ERRATA.relative_to(ROOT)}", flush=True)
-    nb = nbformat.read(ERRATA, as_version=4)
-    client = NotebookClient(nb, timeout=600, kernel_name="python3", resources={"metadata": {"path": str(ERRATA.parent)}})
-    t0 = time.perf_counter()
-    client.execute()
-    seconds = time.perf_counter() - t0
+    seconds = _execute(nbformat.read(ERRATA, as_version=4))
     rep.results["errata"] = {"seconds": r4(seconds), "load_average": load_average(), "phases": _errata_phases()}
     rep.target("errata_appendix", "execute the errata appendix (nbclient, kernel start included)", seconds, 5.0,
                "<=", unit="s", group="book")
@@ -343,17 +338,23 @@ print(repr({"imports": t1 - t0, "verdicts": t3 - t2, "report": t4 - t3, "simplif
 """
 
 
+def _execute(nb) -> float:
+    """Wall seconds to execute the notebook ``nb`` in place (nbclient, a fresh kernel, in the appendix's folder)."""
+    from nbclient import NotebookClient
+
+    t0 = time.perf_counter()
+    NotebookClient(nb, timeout=600, kernel_name="python3", resources={"metadata": {"path": str(ERRATA.parent)}}).execute()
+    return time.perf_counter() - t0
+
+
 def _errata_phases() -> dict:
     """Seconds of the appendix's phases: kernel start (and messaging), imports, the verdicts of every record
     (derivations and comparisons), the report; and how much of the last two was spent in ``sympy.simplify``."""
     import ast
     import nbformat
-    from nbclient import NotebookClient
 
     nb = nbformat.v4.new_notebook(cells=[nbformat.v4.new_code_cell(_ERRATA_PROBE)])
-    t0 = time.perf_counter()
-    NotebookClient(nb, timeout=600, kernel_name="python3", resources={"metadata": {"path": str(ERRATA.parent)}}).execute()
-    wall = time.perf_counter() - t0
+    wall = _execute(nb)
     seconds = ast.literal_eval(nb.cells[0].outputs[0].text)
     seconds["kernel_start"] = wall - (seconds["imports"] + seconds["verdicts"] + seconds["report"])
     return {label: r4(seconds[key]) for key, label in ERRATA_PHASES.items()}
@@ -385,13 +386,14 @@ def bench_book(rep: Report, quick: bool):
     rep.target("book_build", "a clean `make book` (every chapter executed, strict build)", seconds, 150, "<=", unit="s", group="book",
                details={"ok": ok})
     junit = ROOT / "_build" / "bench-make-test.xml"
+    junit.unlink(missing_ok=True)  # a run that stops before pytest must not report an older run's tests
     seconds, ok, tail = _timed(["make", "test"], PYTEST_ADDOPTS=f"--junitxml={junit}")
     rep.results["make_test"] = {"seconds": r4(seconds), "ok": ok, "log_tail": tail, "load_average": load_average(),
                                 "test_seconds_by_part": _test_seconds_by_part(junit)}
     rep.target("make_test", "`make test`", seconds, 480, "<=", unit="s", group="book", details={"ok": ok})
 
 
-#: The parts of `make test`, by where a test lives (the first matching prefix of its file or class path).
+#: The parts of `make test`, by where a test lives (the first matching prefix of its junit class path).
 TEST_PARTS = (("book/", "chapters under nbval (every cell re-run, outputs compared)"),
               ("tests/live", "every chapter in JupyterLab, its sliders moved; the Voila app"),
               ("tests/browser", "the built site in Chromium"), ("tests/paper", "the article as data"),
@@ -407,7 +409,7 @@ def _test_seconds_by_part(junit: Path) -> dict:
         return {}
     parts = dict.fromkeys([label for _, label in TEST_PARTS] + ["other"], 0.0)
     for case in ElementTree.parse(junit).iter("testcase"):
-        where = (case.get("file") or case.get("classname", "").replace(".", "/")).removeprefix("./")
+        where = case.get("classname", "").replace(".", "/")  # e.g. tests.live.test_jupyterlab, book.adjoint.ipynb
         label = next((label for prefix, label in TEST_PARTS if where.startswith(prefix)), "other")
         parts[label] += float(case.get("time", 0.0))
     return {k: r4(v) for k, v in parts.items() if v}
